@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.20)
+project(vic_designer VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(Eigen3 3.3 REQUIRED CONFIG)
+find_package(Ceres REQUIRED CONFIG)
+find_package(NLopt REQUIRED CONFIG)
+find_package(yaml-cpp REQUIRED CONFIG)
+find_package(nlohmann_json 3 REQUIRED CONFIG)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(OpenSSL REQUIRED)
+find_package(GTest REQUIRED CONFIG)
+find_package(benchmark REQUIRED CONFIG)
+find_package(Threads REQUIRED)
+
+# Warnings on and clean, for every target of ours.
+add_library(vic_warnings INTERFACE)
+target_compile_options(vic_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+add_subdirectory(src)        # the library: leg model, gait, schedules, controller, estimator, conditions
+add_subdirectory(sim)        # closed-loop simulator
+add_subdirectory(designer)   # optimisation and exports
+add_subdirectory(io)         # every file format, in one place each
+add_subdirectory(cli)        # the `vic` command, a thin layer on top
+
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(bench)

@@ -1,0 +1,9 @@
+add_library(vic_core
+  vic/leg_model.cc
+  vic/leg_dynamics.cc
+  vic/christoffel.cc
+  vic/gait.cc
+  vic/schedule.cc
+)
+target_include_directories(vic_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vic_core PUBLIC Eigen3::Eigen PRIVATE vic_warnings Ceres::ceres)

@@ -1,0 +1,90 @@
+#include "vic/gait.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace vic {
+namespace {
+// A time within this fraction of a period of a switch counts as on it, so a
+// step that landed on a switch does not schedule it again.
+constexpr double kSwitchTol = 1e-12;
+}  // namespace
+
+bool GaitParameters::IsValid(std::string* error) const {
+  std::ostringstream s;
+  const double values[] = {period_s, swing_s, x_start_m, x_end_m, z_stance_m, height_m, y_m};
+  for (double v : values) {
+    if (!std::isfinite(v)) {
+      if (error) *error = "gait: every parameter must be a finite number";
+      return false;
+    }
+  }
+  if (!(period_s > 0.0)) {
+    s << "gait: period_s = " << period_s << ", expected > 0 s";
+  } else if (!(swing_s > 0.0 && swing_s < period_s)) {
+    s << "gait: swing_s = " << swing_s << ", expected 0 < swing_s < period_s = " << period_s;
+  } else if (height_m < 0.0) {
+    s << "gait: height_m = " << height_m << ", expected >= 0 m";
+  } else {
+    return true;
+  }
+  if (error) *error = s.str();
+  return false;
+}
+
+GaitSample CycloidGait::Evaluate(double t) const {
+  const double T = p_.period_s, Ts = p_.swing_s;
+  double tc = std::fmod(t, T);
+  if (tc < 0.0) tc += T;
+  const double dx = p_.x_end_m - p_.x_start_m;
+  GaitSample g;
+  g.position_H.y() = p_.y_m;
+  g.velocity_H.y() = 0.0;
+  g.acceleration_H.y() = 0.0;
+  if (tc < Ts) {
+    // Swing [36]: sigma = 2 pi t'/Ts, a cycloid in x and a cosine bump in z.
+    const double rate = 2.0 * M_PI / Ts;
+    const double sigma = rate * tc;
+    const double s = std::sin(sigma), c = std::cos(sigma);
+    g.swing = true;
+    g.position_H.x() = dx * (sigma - s) / (2.0 * M_PI) + p_.x_start_m;
+    g.velocity_H.x() = dx * (1.0 - c) / Ts;
+    g.acceleration_H.x() = dx * s * rate / Ts;
+    g.position_H.z() = p_.height_m * (1.0 - c) / 2.0 + p_.z_stance_m;
+    g.velocity_H.z() = p_.height_m * s * rate / 2.0;
+    g.acceleration_H.z() = p_.height_m * c * rate * rate / 2.0;
+    return g;
+  }
+  g.position_H.z() = p_.z_stance_m;
+  g.velocity_H.z() = 0.0;
+  g.acceleration_H.z() = 0.0;
+  if (p_.stance == StanceMode::kHold) {
+    g.position_H.x() = p_.x_end_m;
+    g.velocity_H.x() = 0.0;
+    g.acceleration_H.x() = 0.0;
+    return g;
+  }
+  // Return stroke: the same cycloid law from x_f back to x_s over T - Ts.
+  const double Tr = T - Ts;
+  const double rate = 2.0 * M_PI / Tr;
+  const double sigma = rate * (tc - Ts);
+  const double s = std::sin(sigma), c = std::cos(sigma);
+  g.position_H.x() = -dx * (sigma - s) / (2.0 * M_PI) + p_.x_end_m;
+  g.velocity_H.x() = -dx * (1.0 - c) / Tr;
+  g.acceleration_H.x() = -dx * s * rate / Tr;
+  return g;
+}
+
+double CycloidGait::NextPhaseSwitch(double t) const {
+  const double T = p_.period_s;
+  const double cycle = std::floor(t / T);
+  // Candidates in this cycle and the next: lift-off at kT, touch-down at kT + Ts.
+  const double candidates[] = {cycle * T + p_.swing_s, (cycle + 1.0) * T,
+                               (cycle + 1.0) * T + p_.swing_s};
+  for (double c : candidates) {
+    if (c > t + kSwitchTol * T) return c;
+  }
+  return (cycle + 2.0) * T;
+}
+
+}  // namespace vic

@@ -1,0 +1,109 @@
+#pragma once
+// Kinematics and rigid-body dynamics of the 3-DOF leg (SPEC sections 1-2).
+//
+//   M(theta) thetadd + C(theta, thetad) thetad + G(theta) = tau + J^T f_ext
+//
+// All vectors are in the hip frame H (x forward, y left, z up); angles in rad,
+// torques in N m, forces in N. The templated functions run on double and on
+// automatic-differentiation scalars (ceres::Jet); their definitions live in
+// leg_dynamics_impl.h, instantiated in leg_dynamics.cc for double and
+// ceres::Jet<double, 3>. Include the _impl header to use another scalar.
+//
+// Hot path: EvaluateDynamics() computes in one pass everything a simulation
+// step needs (M, C thetad + G, foot, J, Jdot thetad); it does not allocate.
+
+#include <string>
+
+#include "vic/leg_model.h"
+#include "vic/types.h"
+
+namespace vic {
+
+/// What one dynamics evaluation at (theta, thetad) gives; all in frame H.
+template <typename T>
+struct DynamicsTerms {
+  Mat3<T> M;                 ///< joint-space inertia, kg m^2 (symmetric PD)
+  Vec3<T> coriolis;          ///< C(theta, thetad) thetad, N m
+  Vec3<T> gravity;           ///< G(theta) = dP/dtheta, N m
+  Vec3<T> foot_H;            ///< foot position q_e, m
+  Vec3<T> foot_velocity_H;   ///< qd_e = J thetad, m/s
+  Mat3<T> J;                 ///< d q_e / d theta, m/rad
+  Vec3<T> Jdot_thetadot;     ///< Jdot thetad, the foot's velocity-product acceleration, m/s^2
+};
+
+/// Foot position q_e(theta) in m, frame H (SPEC 1).
+template <typename T>
+Vec3<T> ForwardKinematics(const LegModel& leg, const Vec3<T>& theta);
+
+/// Foot Jacobian J = d q_e / d theta, in m/rad.
+template <typename T>
+Mat3<T> FootJacobian(const LegModel& leg, const Vec3<T>& theta);
+
+/// Jdot = dJ/dt along the motion (theta, thetad), in m/(rad s).
+template <typename T>
+Mat3<T> FootJacobianDot(const LegModel& leg, const Vec3<T>& theta, const Vec3<T>& thetad);
+
+/// Joint-space inertia M(theta) in kg m^2 (SPEC 2, from the bodies' Jacobians).
+template <typename T>
+Mat3<T> JointInertia(const LegModel& leg, const Vec3<T>& theta);
+
+/// Gravity torque G(theta) = dP/dtheta in N m.
+template <typename T>
+Vec3<T> GravityTorque(const LegModel& leg, const Vec3<T>& theta);
+
+/// M, C thetad, G, foot, J and Jdot thetad in one pass (recursive
+/// Newton-Euler for C thetad in frame H). The hot path of every simulation.
+template <typename T>
+void EvaluateDynamics(const LegModel& leg, const Vec3<T>& theta, const Vec3<T>& thetad,
+                      DynamicsTerms<T>* out);
+
+/// Inverse dynamics tau = M thetadd + C thetad + G (recursive Newton-Euler).
+template <typename T>
+Vec3<T> InverseDynamics(const LegModel& leg, const Vec3<T>& theta, const Vec3<T>& thetad,
+                        const Vec3<T>& thetadd);
+
+/// Potential energy P(theta) = sum m_i g z_ci in J (zero at the hip height).
+template <typename T>
+T PotentialEnergy(const LegModel& leg, const Vec3<T>& theta);
+
+/// Kinetic energy 1/2 thetad^T M thetad in J.
+template <typename T>
+T KineticEnergy(const LegModel& leg, const Vec3<T>& theta, const Vec3<T>& thetad);
+
+/// The Coriolis/centrifugal matrix C(theta, thetad) from the Christoffel
+/// symbols of M (SPEC 2), so that Mdot - 2C is skew-symmetric. The partial
+/// derivatives of M are exact (forward-mode automatic differentiation).
+Matrix3d CoriolisMatrix(const LegModel& leg, const Vector3d& theta, const Vector3d& thetad);
+
+/// Mdot = sum_k dM/dtheta_k thetad_k, exact.
+Matrix3d InertiaRate(const LegModel& leg, const Vector3d& theta, const Vector3d& thetad);
+
+/// Operational-space dynamics of SPEC 2 [7], [8]:
+///   M_e qdd_e + C_e qd_e + G_e = tau_e + tau_out.
+struct OperationalSpaceTerms {
+  Matrix3d Me;  ///< J^-T M J^-1, kg
+  Matrix3d Ce;  ///< J^-T (C - M J^-1 Jdot) J^-1, kg/s
+  Vector3d Ge;  ///< J^-T G, N
+};
+
+/// Computes M_e, C_e, G_e at (theta, thetad). Returns false (and says why in
+/// `error` when not null) where J is singular to working precision.
+bool OperationalSpace(const LegModel& leg, const Vector3d& theta, const Vector3d& thetad,
+                      OperationalSpaceTerms* out, std::string* error);
+
+/// Mdot_e = d/dt M_e along the motion, in kg/s (for Theorem 1 of SPEC 6).
+Matrix3d OperationalInertiaRate(const LegModel& leg, const Vector3d& theta,
+                                const Vector3d& thetad);
+
+/// Closed-form inverse kinematics (SPEC 1): the branch with the foot below
+/// the hip in the link-1 frame and the knee theta3 in (0, pi). Returns false
+/// for a target out of reach or too near a singular pose, with the target and
+/// the reason in `error` (when not null); `theta` is then left unchanged.
+bool InverseKinematics(const LegModel& leg, const Vector3d& foot_H, Vector3d* theta,
+                       std::string* error);
+
+/// |det J| below this, relative to l2 l3 (l2 + l3), counts as singular
+/// (knee straight or folded, or the foot level with the hip roll axis).
+inline constexpr double kSingularDetRelTol = 1e-6;
+
+}  // namespace vic

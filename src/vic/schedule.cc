@@ -1,0 +1,93 @@
+#include "vic/schedule.h"
+
+#include <sstream>
+
+namespace vic {
+namespace {
+
+double SpectralNorm(const Matrix3d& A) {
+  // Symmetric coefficients: the 2-norm is the largest |eigenvalue|.
+  return Eigen::SelfAdjointEigenSolver<Matrix3d>(A, Eigen::EigenvaluesOnly)
+      .eigenvalues()
+      .cwiseAbs()
+      .maxCoeff();
+}
+
+// Asymmetry tolerated in a coefficient, relative to its size (file round-off).
+constexpr double kSymmetryRelTol = 1e-9;
+
+bool CheckSeries(const FourierMatrixSeries<double>& a, const char* name, std::string* error) {
+  auto fail = [&](const std::string& m) {
+    if (error) *error = std::string("schedule ") + name + ": " + m;
+    return false;
+  };
+  if (a.cos_coeff.size() != a.sin_coeff.size()) {
+    return fail("cos and sin coefficient lists have different lengths");
+  }
+  auto check = [&](const Matrix3d& m, const std::string& which) {
+    if (!m.allFinite()) return fail(which + " has a non-finite entry");
+    if ((m - m.transpose()).norm() > kSymmetryRelTol * std::max(m.norm(), 1e-300)) {
+      return fail(which + " is not symmetric");
+    }
+    return true;
+  };
+  if (!check(a.constant, "constant term")) return false;
+  for (int k = 0; k < a.harmonics(); ++k) {
+    if (!check(a.cos_coeff[k], "cos coefficient " + std::to_string(k + 1))) return false;
+    if (!check(a.sin_coeff[k], "sin coefficient " + std::to_string(k + 1))) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+template <>
+double FourierMatrixSeries<double>::DerivativeBound(double omega, int n) const {
+  double bound = (n == 0) ? SpectralNorm(constant) : 0.0;
+  for (int k = 1; k <= harmonics(); ++k) {
+    bound += std::pow(k * omega, n) * (SpectralNorm(cos_coeff[k - 1]) + SpectralNorm(sin_coeff[k - 1]));
+  }
+  return bound;
+}
+
+bool IsValidSchedule(const ImpedanceSchedule& s, std::string* error) {
+  if (!(std::isfinite(s.omega_rad_per_s) && s.omega_rad_per_s > 0.0)) {
+    if (error) {
+      std::ostringstream m;
+      m << "schedule: omega_rad_per_s = " << s.omega_rad_per_s << ", expected a finite value > 0";
+      *error = m.str();
+    }
+    return false;
+  }
+  if (!std::isfinite(s.alpha)) {
+    if (error) *error = "schedule: alpha must be finite";
+    return false;
+  }
+  return CheckSeries(s.H, "H", error) && CheckSeries(s.D, "D", error) &&
+         CheckSeries(s.K, "K", error);
+}
+
+ImpedanceSchedule ConstantSchedule(const Matrix3d& H, const Matrix3d& D, const Matrix3d& K,
+                                   double alpha, double omega_rad_per_s) {
+  ImpedanceSchedule s;
+  s.omega_rad_per_s = omega_rad_per_s;
+  s.H.constant = H;
+  s.D.constant = D;
+  s.K.constant = K;
+  s.alpha = alpha;
+  return s;
+}
+
+ImpedanceSchedule PaperSchedule() {
+  const Matrix3d I = Matrix3d::Identity();
+  ImpedanceSchedule s = ConstantSchedule(0.00025 * I, 0.05 * I, 4.0 * I, 2.0, M_PI / 2.0);
+  s.H.cos_coeff = {Matrix3d::Zero()};
+  s.H.sin_coeff = {0.0001 * I};
+  s.D.cos_coeff = {Matrix3d::Zero()};
+  s.D.sin_coeff = {0.01 * I};
+  s.K.cos_coeff = {Matrix3d::Zero()};
+  s.K.sin_coeff = {0.01 * I};
+  return s;
+}
+
+}  // namespace vic
