@@ -1,4 +1,6 @@
 # Google Benchmark target for the hot paths: run build/vic_bench.
 add_executable(vic_bench
+  dynamics_bench.cpp
+  sim_bench.cpp
 )
-target_link_libraries(vic_bench PRIVATE vic_core benchmark::benchmark benchmark::benchmark_main vic_warnings)
+target_link_libraries(vic_bench PRIVATE vic_core vic_sim benchmark::benchmark benchmark::benchmark_main vic_warnings)

@@ -1,1 +1,10 @@
-# cli targets
+add_executable(vic
+  main.cc
+  cmd_model.cc
+  cmd_simulate.cc
+  cmd_verify.cc
+)
+target_compile_definitions(vic PRIVATE VIC_VERSION="${PROJECT_VERSION}")
+target_link_libraries(vic PRIVATE vic_io vic_sim vic_core CLI11::CLI11 vic_warnings)
+# The binary lands at the top of the build tree: build/vic.
+set_target_properties(vic PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -32,16 +32,25 @@ bool GaitParameters::IsValid(std::string* error) const {
   return false;
 }
 
-GaitSample CycloidGait::Evaluate(double t) const {
+bool CycloidGait::InSwing(double t) const {
+  double tc = std::fmod(t, p_.period_s);
+  if (tc < 0.0) tc += p_.period_s;
+  return tc < p_.swing_s;
+}
+
+GaitSample CycloidGait::EvaluateInPhaseOf(double t, double t_phase) const {
   const double T = p_.period_s, Ts = p_.swing_s;
-  double tc = std::fmod(t, T);
-  if (tc < 0.0) tc += T;
+  // Local time in the cycle that contains t_phase, and that cycle's phase.
+  const double cycle_start = std::floor(t_phase / T) * T;
+  double phase_tc = t_phase - cycle_start;
+  if (phase_tc >= T) phase_tc -= T;  // floor round-off
+  const double tc = t - cycle_start;
   const double dx = p_.x_end_m - p_.x_start_m;
   GaitSample g;
   g.position_H.y() = p_.y_m;
   g.velocity_H.y() = 0.0;
   g.acceleration_H.y() = 0.0;
-  if (tc < Ts) {
+  if (phase_tc < Ts) {
     // Swing [36]: sigma = 2 pi t'/Ts, a cycloid in x and a cosine bump in z.
     const double rate = 2.0 * M_PI / Ts;
     const double sigma = rate * tc;

@@ -41,7 +41,17 @@ class CycloidGait {
   explicit CycloidGait(const GaitParameters& p) : p_(p) {}
 
   /// q_ed and its analytic derivatives at time t >= 0.
-  GaitSample Evaluate(double t) const;
+  GaitSample Evaluate(double t) const { return EvaluateInPhaseOf(t, t); }
+
+  /// q_ed at time t by the formula of the phase (and cycle) that contains
+  /// `t_phase`: the smooth extension of that phase's law. An integrator step
+  /// that ends on a phase switch evaluates its last stage this way, with
+  /// t_phase the step's midpoint, so that the acceleration jump of SPEC 3
+  /// never falls inside a step.
+  GaitSample EvaluateInPhaseOf(double t, double t_phase) const;
+
+  /// True when `t` falls in the swing phase (t mod T < Ts).
+  bool InSwing(double t) const;
 
   /// The first phase switch (lift-off or touch-down) strictly after t: the
   /// simulator puts a step boundary there, since the desired z acceleration

@@ -182,14 +182,100 @@ Vec3<T> GravityTorque(const LegModel& leg, const Vec3<T>& theta) {
 template <typename T>
 void EvaluateDynamics(const LegModel& leg, const Vec3<T>& theta, const Vec3<T>& thetad,
                       DynamicsTerms<T>* out) {
-  internal::LegFrames<T> f;
-  internal::ComputeFrames(leg, theta, &f);
-  out->M = internal::InertiaFromFrames(leg, f);
-  out->gravity = internal::GravityFromFrames(leg, f);
-  out->coriolis = internal::NewtonEuler(leg, f, thetad, Vec3<T>::Zero().eval(),
-                                        &out->Jdot_thetadot);
-  out->foot_H = f.foot;
-  for (int j = 0; j < 3; ++j) out->J.col(j) = internal::PointJacobianColumn(f, j, f.foot);
+  // The hot path, written out by hand (the generic functions above are its
+  // reference in the tests). Everything is computed in frame P, the hip
+  // link's frame (H turned by theta1 about x): there the joint axes are
+  // a1 = x, a2 = a3 = y, so every Jacobian column is a cross product with a
+  // unit axis, and M does not depend on theta1 at all. The Newton-Euler
+  // recursion holds in any frame fixed at this instant, so C thetad is also
+  // computed in P; vectors go back to H through R1 at the end.
+  using std::cos;
+  using std::sin;
+  const double l1 = leg.length_m[0], l2 = leg.length_m[1], l3 = leg.length_m[2];
+  const double m1 = leg.link[0].mass_kg, m2 = leg.link[1].mass_kg, m3 = leg.link[2].mass_kg;
+  const T s1 = sin(theta[0]), c1 = cos(theta[0]);
+  const T s2 = sin(theta[1]), c2 = cos(theta[1]);
+  const T s3 = sin(theta[2]), c3 = cos(theta[2]);
+  const T s23 = s2 * c3 + c2 * s3, c23 = c2 * c3 - s2 * s3;
+  const T zero(0.0);
+  auto x_cross = [&](const Vec3<T>& v) { return Vec3<T>(zero, -v[2], v[1]); };  // x × v
+  auto y_cross = [&](const Vec3<T>& v) { return Vec3<T>(v[2], zero, -v[0]); };  // y × v
+  // Ry(a) v, for the thigh (a = theta2) and calf (a = theta2 + theta3) frames.
+  auto rot_y = [](const T& c, const T& s, const Vector3d& v) {
+    return Vec3<T>(c * v[0] + s * v[2], T(v[1]), -s * v[0] + c * v[2]);
+  };
+  Mat3<T> Ry2, Ry23;
+  Ry2 << c2, zero, s2, zero, T(1.0), zero, -s2, zero, c2;
+  Ry23 << c23, zero, s23, zero, T(1.0), zero, -s23, zero, c23;
+
+  // Joint origins, foot and centres of mass in P (o1 = 0).
+  const Vec3<T> o2(zero, T(-l1), zero);
+  const Vec3<T> o3(-l2 * s2, T(-l1), -l2 * c2);
+  const Vec3<T> foot = o3 + Vec3<T>(-l3 * s23, zero, -l3 * c23);
+  const Vec3<T> p1 = leg.link[0].com_m.template cast<T>();
+  const Vec3<T> r2 = rot_y(c2, s2, leg.link[1].com_m);    // p2 - o2
+  const Vec3<T> r3 = rot_y(c23, s23, leg.link[2].com_m);  // p3 - o3
+  const Vec3<T> p2 = o2 + r2, p3 = o3 + r3;
+  const Mat3<T> I1 = leg.link[0].inertia_kgm2.template cast<T>();
+  const Mat3<T> I2 = Ry2 * leg.link[1].inertia_kgm2.template cast<T>() * Ry2.transpose();
+  const Mat3<T> I3 = Ry23 * leg.link[2].inertia_kgm2.template cast<T>() * Ry23.transpose();
+
+  // Centre-of-mass Jacobian columns j_ij (link i, joint j): a_j × (p_i - o_j).
+  const Vec3<T> j11 = x_cross(p1);
+  const Vec3<T> j21 = x_cross(p2), j22 = y_cross(r2);
+  const Vec3<T> j31 = x_cross(p3), j32 = y_cross(p3 - o2), j33 = y_cross(r3);
+
+  // M = sum m Jv^T Jv + Jw^T I Jw, with Jw = [x], [x y], [x y y] (SPEC 2).
+  Mat3<T>& M = out->M;
+  M(0, 0) = m1 * j11.squaredNorm() + m2 * j21.squaredNorm() + m3 * j31.squaredNorm() + I1(0, 0) +
+            I2(0, 0) + I3(0, 0);
+  M(0, 1) = m2 * j21.dot(j22) + m3 * j31.dot(j32) + I2(0, 1) + I3(0, 1);
+  M(0, 2) = m3 * j31.dot(j33) + I3(0, 1);
+  M(1, 1) = m2 * j22.squaredNorm() + m3 * j32.squaredNorm() + I2(1, 1) + I3(1, 1);
+  M(1, 2) = m3 * j32.dot(j33) + I3(1, 1);
+  M(2, 2) = m3 * j33.squaredNorm() + I3(1, 1);
+  M(1, 0) = M(0, 1);
+  M(2, 0) = M(0, 2);
+  M(2, 1) = M(1, 2);
+
+  // G_j = g sum_i m_i j_ij . z_H, with z_H = (0, s1, c1) in P.
+  const Vec3<T> up(zero, s1, c1);
+  const double g = kGravity_m_per_s2;
+  out->gravity = Vec3<T>(g * (m1 * j11.dot(up) + m2 * j21.dot(up) + m3 * j31.dot(up)),
+                         g * (m2 * j22.dot(up) + m3 * j32.dot(up)), g * m3 * j33.dot(up));
+
+  // Newton-Euler with thetadd = 0 and no gravity: C thetad, and Jdot thetad.
+  const T& q1 = thetad[0];
+  const T& q2 = thetad[1];
+  const T& q3 = thetad[2];
+  const Vec3<T> w1(q1, zero, zero), w2(q1, q2, zero), w3(q1, q2 + q3, zero);
+  const Vec3<T> wd2(zero, zero, q1 * q2), wd3(zero, zero, q1 * (q2 + q3));
+  const Vec3<T> d23 = o3 - o2, d3f = foot - o3;
+  const Vec3<T> a_o2 = w1.cross(w1.cross(o2));
+  const Vec3<T> a_o3 = a_o2 + wd2.cross(d23) + w2.cross(w2.cross(d23));
+  const Vec3<T> a_foot = a_o3 + wd3.cross(d3f) + w3.cross(w3.cross(d3f));
+  const Vec3<T> F1 = m1 * w1.cross(w1.cross(p1));
+  const Vec3<T> F2 = m2 * (a_o2 + wd2.cross(r2) + w2.cross(w2.cross(r2)));
+  const Vec3<T> F3 = m3 * (a_o3 + wd3.cross(r3) + w3.cross(w3.cross(r3)));
+  const Vec3<T> N1 = w1.cross(I1 * w1);
+  const Vec3<T> N2 = I2 * wd2 + w2.cross(I2 * w2);
+  const Vec3<T> N3 = I3 * wd3 + w3.cross(I3 * w3);
+  const Vec3<T> n3 = N3 + r3.cross(F3);
+  const Vec3<T> f3 = F3;
+  const Vec3<T> n2 = N2 + r2.cross(F2) + n3 + d23.cross(f3);
+  const Vec3<T> f2 = F2 + f3;
+  const Vec3<T> n1 = N1 + p1.cross(F1) + n2 + o2.cross(f2);
+  out->coriolis = Vec3<T>(n1[0], n2[1], n3[1]);
+
+  // Back to H: R1 v = (v_x, c1 v_y - s1 v_z, s1 v_y + c1 v_z).
+  auto to_H = [&](const Vec3<T>& v) {
+    return Vec3<T>(v[0], c1 * v[1] - s1 * v[2], s1 * v[1] + c1 * v[2]);
+  };
+  out->foot_H = to_H(foot);
+  out->J.col(0) = to_H(x_cross(foot));
+  out->J.col(1) = to_H(y_cross(foot - o2));
+  out->J.col(2) = to_H(y_cross(d3f));
+  out->Jdot_thetadot = to_H(a_foot);
   out->foot_velocity_H = out->J * thetad;
 }
 

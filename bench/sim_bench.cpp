@@ -1,0 +1,49 @@
+// Hot paths 2 and 3: one closed-loop RK4 step (plant, controller, observer)
+// and one simulated second at dt = 1e-4 s.
+#include <benchmark/benchmark.h>
+
+#include "vic/sim/closed_loop.h"
+#include "vic/sim/simulator.h"
+
+namespace {
+
+using vic::sim::ClosedLoop;
+using vic::sim::Scenario;
+using vic::sim::State;
+using vic::sim::StageOutputs;
+
+// One RK4 step from mid-swing: k1 plus the three further stage evaluations,
+// each of which evaluates plant and controller (continuous control).
+void StepBenchmark(benchmark::State& state, bool share) {
+  Scenario s = vic::sim::PaperScenario(true);
+  s.controller.share_plant_model = share;
+  ClosedLoop<double> loop(s, s.schedule);
+  State<double> x = vic::sim::InitialState<double>(s);
+  const double t = 0.1, h = 1e-4;
+  State<double> k1, next;
+  StageOutputs<double> out;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    loop.Derivative(t, t + 0.5 * h, x, &k1, &out);
+    loop.Step(t, h, x, k1, &next);
+    benchmark::DoNotOptimize(next);
+  }
+}
+
+void BM_ClosedLoopStepOwnModel(benchmark::State& state) { StepBenchmark(state, false); }
+void BM_ClosedLoopStepSharedModel(benchmark::State& state) { StepBenchmark(state, true); }
+BENCHMARK(BM_ClosedLoopStepOwnModel);
+BENCHMARK(BM_ClosedLoopStepSharedModel);
+
+void BM_SimulateOneSecond(benchmark::State& state) {
+  Scenario s = vic::sim::PaperScenario(true);
+  s.controller.share_plant_model = state.range(0) != 0;
+  for (auto _ : state) {
+    std::string failure;
+    benchmark::DoNotOptimize(vic::sim::SimulateMetrics(s, &failure));
+  }
+  state.SetLabel(state.range(0) ? "shared model, metrics only" : "own model, metrics only");
+}
+BENCHMARK(BM_SimulateOneSecond)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace

@@ -1,0 +1,39 @@
+// `vic`: the command line, a thin layer over the library.
+#include <iostream>
+
+#include "commands.h"
+#include "vic/io/input_error.h"
+
+#ifndef VIC_VERSION
+#define VIC_VERSION "unknown"
+#endif
+
+namespace vic::cli {
+int& ExitCode() {
+  static int code = kOk;
+  return code;
+}
+}  // namespace vic::cli
+
+int main(int argc, char** argv) {
+  CLI::App app{"VIC Designer: design, certify, simulate and export variable impedance gain "
+               "schedules for robot legs"};
+  app.set_version_flag("--version", std::string("vic ") + VIC_VERSION);
+  app.require_subcommand(1);
+  vic::cli::RegisterModelCommand(app);
+  vic::cli::RegisterSimulateCommand(app);
+  vic::cli::RegisterVerifyCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : vic::cli::kBadInput;
+  } catch (const vic::io::InputError& e) {
+    std::cerr << "vic: error: " << e.what() << "\n";
+    return vic::cli::kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "vic: error: " << e.what() << "\n";
+    return vic::cli::kBadInput;
+  }
+  return vic::cli::ExitCode();
+}

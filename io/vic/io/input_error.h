@@ -1,0 +1,34 @@
+#pragma once
+// The one error type for bad user input: it names the file, the field and
+// what was expected, so that a user can act on it. The command line catches
+// it, prints what() on stderr and exits with code 2.
+
+#include <stdexcept>
+#include <string>
+
+namespace vic::io {
+
+class InputError : public std::runtime_error {
+ public:
+  /// `file` may be empty (command-line input), `field` too (whole file).
+  InputError(std::string file, std::string field, std::string message)
+      : std::runtime_error(Compose(file, field, message)),
+        file_(std::move(file)),
+        field_(std::move(field)) {}
+
+  const std::string& file() const { return file_; }
+  const std::string& field() const { return field_; }
+
+ private:
+  static std::string Compose(const std::string& file, const std::string& field,
+                             const std::string& message) {
+    std::string out;
+    if (!file.empty()) out += file + ": ";
+    if (!field.empty()) out += field + ": ";
+    return out + message;
+  }
+  std::string file_;
+  std::string field_;
+};
+
+}  // namespace vic::io

@@ -1,0 +1,401 @@
+#pragma once
+// The closed-loop system and its RK4 step, templated on the scalar so that
+// the designer can differentiate a whole simulation with respect to the
+// schedule's coefficients (ceres::Jet). Simulate() in simulator.h is the
+// double-precision driver that records samples; RunClosedLoop() below is the
+// shared loop. Header-only on purpose: the step must inline into the loop.
+//
+// State: joint angles theta (rad), rates thetad (rad/s) and, with continuous
+// control and the observer, the observer state z (N).
+
+#include <cmath>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "vic/gait.h"
+#include "vic/impedance_controller.h"
+#include "vic/leg_dynamics.h"
+#include "vic/schedule.h"
+#include "vic/sim/scenario.h"
+
+namespace vic::sim {
+
+inline double ToDouble(double x) { return x; }
+template <typename Jet>
+double ToDouble(const Jet& x) {
+  return x.a;
+}
+
+template <typename T>
+struct State {
+  Vec3<T> theta, thetad, z;
+};
+
+/// Everything known at one stage evaluation: the plant's terms, the
+/// controller's outputs and the forces. Positions in m, forces in N, frame H.
+template <typename T>
+struct StageOutputs {
+  DynamicsTerms<T> plant;
+  GaitSample desired;
+  Vec3<T> tau;        ///< applied joint torque, N m
+  Vec3<T> force;      ///< true contact force, N
+  Vec3<T> force_hat;  ///< the controller's estimate, N
+  Vec3<T> thetadd;    ///< rad/s^2
+  Vec3<T> zdot;       ///< observer rate (continuous control only), N/s
+};
+
+/// The closed loop of one scenario. Immutable during a run except for the
+/// held controller state of a fixed-rate controller.
+template <typename T>
+class ClosedLoop {
+ public:
+  ClosedLoop(const Scenario& s, const ImpedanceScheduleT<T>& schedule)
+      : s_(s),
+        schedule_(schedule),
+        gait_(s.gait),
+        observer_(s.controller.observer_gain_X),
+        continuous_(s.controller.rate_Hz <= 0.0),
+        noise_(s.controller.angle_noise_rad > 0.0 || s.controller.rate_noise_rad_per_s > 0.0),
+        rng_(s.controller.noise_seed) {
+    held_tau_.setZero();
+    held_force_hat_.setZero();
+    noise_theta_.setZero();
+    noise_thetad_.setZero();
+  }
+
+  bool continuous() const { return continuous_; }
+  const CycloidGait& gait() const { return gait_; }
+
+  ImpedanceGains<T> GainsAt(double t) const {
+    const double w = schedule_.omega_rad_per_s;
+    return {schedule_.H.Evaluate(w, t), schedule_.D.Evaluate(w, t), schedule_.K.Evaluate(w, t)};
+  }
+
+  /// Contact force on the foot (N, frame H) at time t for the plant's foot;
+  /// `t_phase` selects the gait phase and ground cycle (the step's midpoint).
+  Vec3<T> ContactForce(double t_phase, const DynamicsTerms<T>& plant) const {
+    const EnvironmentOptions& env = s_.environment;
+    Vec3<T> f = Vec3<T>::Zero();
+    switch (env.kind) {
+      case EnvironmentKind::kFree:
+        break;
+      case EnvironmentKind::kStanceForce:
+        if (!gait_.InSwing(t_phase)) f = env.stance_force_N.template cast<T>();
+        break;
+      case EnvironmentKind::kGround: {
+        const GroundCycle& g = GroundAt(t_phase);
+        const T pen = g.height_m - plant.foot_H[2];
+        if (ToDouble(pen) > 0.0) {
+          // SPEC 4: k_g pen + c_g pen_rate along +z, clamped at >= 0.
+          T normal = g.stiffness_N_per_m * pen - env.ground_damping_N_s_per_m * plant.foot_velocity_H[2];
+          if (ToDouble(normal) < 0.0) normal = T(0.0);
+          f[2] = normal;
+          const double c_t = env.ground_tangential_damping_N_s_per_m;
+          f[0] = -c_t * plant.foot_velocity_H[0];
+          f[1] = -c_t * plant.foot_velocity_H[1];
+        }
+        break;
+      }
+    }
+    return f;
+  }
+
+  /// Penetration z_g - z of the foot into the ground (m); <= 0 off the ground.
+  double Penetration(double t_phase, const Vec3<T>& foot) const {
+    return GroundAt(t_phase).height_m - ToDouble(foot[2]);
+  }
+
+  const GroundCycle& GroundAt(double t_phase) const {
+    const auto& list = s_.environment.ground;
+    const long cycle = static_cast<long>(std::floor(t_phase / s_.gait.period_s));
+    const long n = static_cast<long>(list.size());
+    return list[static_cast<size_t>(((cycle % n) + n) % n)];
+  }
+
+  /// Joint torque saturation at the plant's limits, when enabled.
+  Vec3<T> Saturate(const Vec3<T>& tau) const {
+    if (!s_.controller.torque_limits) return tau;
+    Vec3<T> out = tau;
+    for (int i = 0; i < 3; ++i) {
+      const double lim = s_.plant.torque_limit_Nm[i];
+      if (ToDouble(out[i]) > lim) out[i] = T(lim);
+      if (ToDouble(out[i]) < -lim) out[i] = T(-lim);
+    }
+    return out;
+  }
+
+  /// The state derivative at stage time t of a step whose midpoint is
+  /// t_phase. Continuous control evaluates the controller here; a
+  /// fixed-rate controller applies its held torque.
+  void Derivative(double t, double t_phase, const State<T>& x, State<T>* xdot,
+                  StageOutputs<T>* out) const {
+    EvaluateDynamics(s_.plant, x.theta, x.thetad, &out->plant);
+    out->desired = gait_.EvaluateInPhaseOf(t, t_phase);
+    out->force = ContactForce(t_phase, out->plant);
+    if (continuous_) {
+      const DynamicsTerms<T>* model = &out->plant;
+      DynamicsTerms<T> own;
+      if (!s_.controller.share_plant_model || noise_) {
+        EvaluateDynamics(s_.controller_model, Vec3<T>(x.theta + noise_theta_.template cast<T>()),
+                         Vec3<T>(x.thetad + noise_thetad_.template cast<T>()), &own);
+        model = &own;
+      }
+      switch (s_.controller.force_feedback) {
+        case ForceFeedback::kObserver: out->force_hat = observer_.Estimate(x.z, *model); break;
+        case ForceFeedback::kExact: out->force_hat = out->force; break;
+        case ForceFeedback::kNone: out->force_hat.setZero(); break;
+      }
+      out->tau = Saturate(ImpedanceControlTorque(*model, out->desired, GainsAt(t), out->force_hat));
+      out->zdot = (s_.controller.force_feedback == ForceFeedback::kObserver)
+                      ? observer_.Rate(x.z, *model, out->tau)
+                      : Vec3<T>::Zero().eval();
+    } else {
+      out->tau = held_tau_;
+      out->force_hat = held_force_hat_;
+      out->zdot.setZero();
+    }
+    // Plant [4]: M thetadd = tau + J^T f_ext - C thetad - G.
+    const Vec3<T> rhs = out->tau + out->plant.J.transpose() * out->force - out->plant.coriolis -
+                        out->plant.gravity;
+    out->thetadd = out->plant.M.llt().solve(rhs);
+    xdot->theta = x.thetad;
+    xdot->thetad = out->thetadd;
+    xdot->z = out->zdot;
+  }
+
+  /// One classical RK4 step of length h from (t, x); k1 is the stage already
+  /// evaluated at (t, x) (its outputs are the step's start sample).
+  void Step(double t, double h, const State<T>& x, const State<T>& k1, State<T>* x_next) const {
+    const double t_phase = t + 0.5 * h;
+    State<T> k2, k3, k4, tmp;
+    StageOutputs<T> scratch;
+    auto axpy = [](const State<T>& a, double c, const State<T>& d, State<T>* r) {
+      r->theta = a.theta + c * d.theta;
+      r->thetad = a.thetad + c * d.thetad;
+      r->z = a.z + c * d.z;
+    };
+    axpy(x, 0.5 * h, k1, &tmp);
+    Derivative(t + 0.5 * h, t_phase, tmp, &k2, &scratch);
+    axpy(x, 0.5 * h, k2, &tmp);
+    Derivative(t + 0.5 * h, t_phase, tmp, &k3, &scratch);
+    axpy(x, h, k3, &tmp);
+    Derivative(t + h, t_phase, tmp, &k4, &scratch);
+    const double w = h / 6.0;
+    x_next->theta = x.theta + w * (k1.theta + 2.0 * (k2.theta + k3.theta) + k4.theta);
+    x_next->thetad = x.thetad + w * (k1.thetad + 2.0 * (k2.thetad + k3.thetad) + k4.thetad);
+    x_next->z = x.z + w * (k1.z + 2.0 * (k2.z + k3.z) + k4.z);
+  }
+
+  /// Fixed-rate controller update at a control tick t (zero-order hold):
+  /// measure (with noise), step the observer over the last control period
+  /// by implicit Euler with the torque that was held, then compute and hold
+  /// the new torque. `z` is the observer state, updated in place.
+  void ControlUpdate(double t, double period, const State<T>& x, const Vec3<T>& force_true,
+                     Vec3<T>* z, bool first) {
+    DrawNoise();
+    DynamicsTerms<T> model;
+    EvaluateDynamics(s_.controller_model, Vec3<T>(x.theta + noise_theta_.template cast<T>()),
+                     Vec3<T>(x.thetad + noise_thetad_.template cast<T>()), &model);
+    switch (s_.controller.force_feedback) {
+      case ForceFeedback::kObserver: {
+        if (first) {
+          *z = observer_.InitialState(model);
+        } else {
+          // (I + Tc L) z+ = z + Tc L (w - p): unconditionally stable for the
+          // observer's fast rates (eigenvalues of L up to ~1e3 1/s).
+          Mat3<T> L;
+          Vec3<T> w;
+          observer_.Terms(model, held_tau_, &L, &w);
+          const Vec3<T> p = observer_.X_inv.template cast<T>() * model.foot_velocity_H;
+          const Mat3<T> A = Mat3<T>::Identity() + period * L;
+          *z = A.partialPivLu().solve(Vec3<T>(*z + period * (L * (w - p))));
+        }
+        held_force_hat_ = observer_.Estimate(*z, model);
+        break;
+      }
+      case ForceFeedback::kExact: held_force_hat_ = force_true; break;
+      case ForceFeedback::kNone: held_force_hat_.setZero(); break;
+    }
+    const GaitSample desired = gait_.Evaluate(t);
+    held_tau_ = Saturate(ImpedanceControlTorque(model, desired, GainsAt(t), held_force_hat_));
+  }
+
+  /// Redraws the measurement noise (held until the next draw).
+  void DrawNoise() {
+    if (!noise_) return;
+    std::normal_distribution<double> n(0.0, 1.0);
+    for (int i = 0; i < 3; ++i) {
+      noise_theta_[i] = s_.controller.angle_noise_rad * n(rng_);
+      noise_thetad_[i] = s_.controller.rate_noise_rad_per_s * n(rng_);
+    }
+  }
+
+  /// V(t) of SPEC 8 [24] at the true error: 1/2 s^T H s + 1/2 e^T beta e.
+  T Lyapunov(double t, const Vec3<T>& e, const Vec3<T>& ed) const {
+    const double w = schedule_.omega_rad_per_s;
+    const Mat3<T> H = schedule_.H.Evaluate(w, t), Hd = schedule_.H.Evaluate(w, t, 1);
+    const Mat3<T> D = schedule_.D.Evaluate(w, t), K = schedule_.K.Evaluate(w, t);
+    const T a = schedule_.alpha;
+    const Mat3<T> beta = K + a * D - a * a * H - a * Hd;
+    const Vec3<T> sv = ed + a * e;
+    return T(0.5) * sv.dot(H * sv) + T(0.5) * e.dot(beta * e);
+  }
+
+ private:
+  const Scenario& s_;
+  const ImpedanceScheduleT<T>& schedule_;
+  CycloidGait gait_;
+  DisturbanceObserver<T> observer_;
+  bool continuous_;
+  bool noise_;
+  std::mt19937_64 rng_;
+  Vec3<T> held_tau_, held_force_hat_;
+  Vector3d noise_theta_, noise_thetad_;
+};
+
+/// Why a run stopped early.
+struct RunFailure {
+  bool failed = false;
+  double t_s = 0.0;
+  std::string message;
+};
+
+/// Initial joint state for the scenario: IK of the desired foot plus the
+/// initial error. Throws std::invalid_argument naming the target if the
+/// start is out of reach or singular.
+template <typename T>
+State<T> InitialState(const Scenario& s) {
+  const CycloidGait gait(s.gait);
+  const GaitSample d0 = gait.Evaluate(0.0);
+  const Vector3d target = d0.position_H + s.integration.initial_position_error_m;
+  Vector3d theta;
+  std::string why;
+  if (!InverseKinematics(s.plant, target, &theta, &why)) {
+    throw std::invalid_argument("initial state (desired foot at t = 0 plus initial error): " + why);
+  }
+  const Vector3d qd = d0.velocity_H + s.integration.initial_velocity_error_m_per_s;
+  State<T> x;
+  x.theta = theta.template cast<T>();
+  x.thetad = FootJacobian(s.plant, theta).partialPivLu().solve(qd).template cast<T>();
+  x.z.setZero();
+  return x;
+}
+
+/// The simulation loop shared by Simulate() (double, recording) and the
+/// designer (any scalar, metrics only). `sink(t, x, outputs, h)` is called
+/// at the start of every step (h = the step about to be taken) and once at
+/// the end (h = 0). Returns the failure, if any (divergence is not an
+/// exception: the run just stops there).
+template <typename T, typename Sink>
+RunFailure RunClosedLoop(const Scenario& s, const ImpedanceScheduleT<T>& schedule, Sink&& sink) {
+  ClosedLoop<T> loop(s, schedule);
+  const CycloidGait& gait = loop.gait();
+  State<T> x = InitialState<T>(s);
+  const double dt = s.integration.dt_s, t_end = s.integration.duration_s;
+  const bool continuous = loop.continuous();
+  const bool observer = s.controller.force_feedback == ForceFeedback::kObserver;
+  const double Tc = continuous ? 0.0 : 1.0 / s.controller.rate_Hz;
+  // Times closer than this to an event are on it (round-off of t += h).
+  const double time_tol = 1e-9 * dt;
+  // A contact crossing closer than this to a step's end is left there.
+  const double min_event_step = 1e-6 * dt;
+  const double l2 = s.plant.length_m[1], l3 = s.plant.length_m[2];
+  const double singular_det = kSingularDetRelTol * l2 * l3 * (l2 + l3);
+  RunFailure failure;
+  long tick = 0;
+  double next_tick = 0.0;
+  if (continuous && observer) {
+    DynamicsTerms<T> m;
+    EvaluateDynamics(s.controller_model, x.theta, x.thetad, &m);
+    DisturbanceObserver<T> obs(s.controller.observer_gain_X);
+    x.z = obs.InitialState(m);
+  }
+  double t = 0.0;
+  double next_switch = gait.NextPhaseSwitch(0.0);
+  State<T> k1, x_next;
+  StageOutputs<T> out;
+  for (;;) {
+    if (t >= t_end - time_tol) break;
+    while (next_switch <= t + time_tol) next_switch = gait.NextPhaseSwitch(next_switch);
+    if (!continuous && t >= next_tick - time_tol) {
+      DynamicsTerms<T> plant;
+      EvaluateDynamics(s.plant, x.theta, x.thetad, &plant);
+      loop.ControlUpdate(t, Tc, x, loop.ContactForce(t + 0.5 * dt, plant), &x.z, tick == 0);
+      ++tick;
+      next_tick = static_cast<double>(tick) * Tc;
+    } else if (continuous) {
+      loop.DrawNoise();
+    }
+    double h = std::min(dt, t_end - t);
+    h = std::min(h, next_switch - t);
+    if (!continuous) h = std::min(h, next_tick - t);
+    loop.Derivative(t, t + 0.5 * h, x, &k1, &out);
+    if (std::abs(ToDouble(out.plant.J.determinant())) < singular_det) {
+      std::ostringstream m;
+      m << "singular pose at t = " << t << " s: det J = " << ToDouble(out.plant.J.determinant())
+        << " (knee straight or folded, or foot level with the hip axis)";
+      failure = {true, t, m.str()};
+      break;
+    }
+    sink(t, x, out, h);
+    loop.Step(t, h, x, k1, &x_next);
+    if (s.environment.kind == EnvironmentKind::kGround) {
+      // Contact event: if the foot crosses the ground inside the step, end
+      // the step at the crossing (cubic Hermite of the foot height).
+      const double t_phase = t + 0.5 * h;
+      const double p0 = loop.Penetration(t_phase, out.plant.foot_H);
+      const Vector3d th1 = Vec3<T>(x_next.theta).unaryExpr([](const T& v) { return ToDouble(v); });
+      const Vector3d thd1 = Vec3<T>(x_next.thetad).unaryExpr([](const T& v) { return ToDouble(v); });
+      const double p1 = loop.Penetration(t_phase, ForwardKinematics(s.plant, th1).template cast<T>());
+      if ((p0 > 0.0) != (p1 > 0.0)) {
+        const double v0 = -ToDouble(out.plant.foot_velocity_H[2]) * h;
+        const double v1 = -(FootJacobian(s.plant, th1) * thd1)[2] * h;
+        auto hermite = [&](double u) {
+          const double u2 = u * u, u3 = u2 * u;
+          return (2 * u3 - 3 * u2 + 1) * p0 + (u3 - 2 * u2 + u) * v0 + (-2 * u3 + 3 * u2) * p1 +
+                 (u3 - u2) * v1;
+        };
+        double lo = 0.0, hi = 1.0;
+        for (int it = 0; it < 50; ++it) {
+          const double mid = 0.5 * (lo + hi);
+          if ((hermite(mid) > 0.0) == (p0 > 0.0)) lo = mid; else hi = mid;
+        }
+        const double h_event = hi * h;
+        if (h_event > min_event_step && h - h_event > min_event_step) {
+          h = h_event;
+          loop.Step(t, h, x, k1, &x_next);
+        }
+      }
+    }
+    t += h;
+    x = x_next;
+    bool finite = true;
+    double worst_speed = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      finite = finite && std::isfinite(ToDouble(x.theta[i])) && std::isfinite(ToDouble(x.thetad[i])) &&
+               std::isfinite(ToDouble(x.z[i]));
+      worst_speed = std::max(worst_speed, std::abs(ToDouble(x.thetad[i])));
+    }
+    if (!finite) {
+      std::ostringstream m;
+      m << "the state became non-finite (NaN or Inf) at t = " << t << " s";
+      failure = {true, t, m.str()};
+      break;
+    }
+    if (worst_speed > s.integration.max_joint_speed_rad_per_s) {
+      std::ostringstream m;
+      m << "diverged at t = " << t << " s: a joint speed reached " << worst_speed
+        << " rad/s, above max_joint_speed_rad_per_s = " << s.integration.max_joint_speed_rad_per_s;
+      failure = {true, t, m.str()};
+      break;
+    }
+  }
+  if (!failure.failed) {
+    loop.Derivative(t, t, x, &k1, &out);
+    sink(t, x, out, 0.0);
+  }
+  return failure;
+}
+
+}  // namespace vic::sim

@@ -1,0 +1,55 @@
+#pragma once
+// The closed-loop simulator: plant in joint space with the contact force
+// through J^T (SPEC 2, 4), the impedance controller (SPEC 5) on its own model
+// copy, and the disturbance observer (SPEC 6). Fixed-step RK4 with a step
+// boundary on every gait phase switch, control update and contact event.
+
+#include <string>
+#include <vector>
+
+#include "vic/sim/scenario.h"
+
+namespace vic::sim {
+
+/// One recorded instant. Positions in m, forces in N, frame H.
+struct Sample {
+  double t_s = 0.0;
+  Vector3d desired_foot_m, foot_m, error_m;  ///< q_ed, q_e, e = q_e - q_ed
+  Vector3d theta_rad, thetad_rad_per_s;
+  Vector3d tau_Nm;      ///< joint torque applied (after any saturation)
+  Vector3d force_N;     ///< true contact force on the foot
+  Vector3d force_hat_N; ///< the controller's estimate f_hat
+  double lyapunov_V = 0.0;  ///< V(t) of SPEC 8 [24], J-like units (kg m^2/s^2)
+  bool swing = false;
+};
+
+/// Summary figures of a run.
+struct Metrics {
+  double rms_error_m = 0.0;         ///< RMS of |e| over the run (time-weighted)
+  double max_error_m = 0.0;         ///< max |e|
+  double rms_force_error_N = 0.0;   ///< RMS of |f - f_hat|
+  double peak_contact_force_N = 0.0;
+  double max_torque_Nm = 0.0;       ///< max |tau_i|
+  double rms_torque_Nm = 0.0;
+  int steps = 0;
+};
+
+struct SimulationResult {
+  bool ok = true;           ///< false: diverged or failed; see `failure`
+  std::string failure;      ///< when and why it stopped early
+  double failure_time_s = 0.0;
+  std::vector<Sample> samples;
+  Metrics metrics;
+};
+
+/// Runs `scenario`. Throws std::invalid_argument if !scenario.IsValid() or
+/// the desired gait is out of the leg's reach (the message names the time
+/// and target). Divergence (NaN, runaway speed, singular pose) is not an
+/// exception: the result has ok = false, the samples up to that point, and
+/// `failure` saying when and why.
+SimulationResult Simulate(const Scenario& scenario);
+
+/// As Simulate, without recording samples (metrics only): the designer's path.
+Metrics SimulateMetrics(const Scenario& scenario, std::string* failure);
+
+}  // namespace vic::sim
