@@ -152,21 +152,21 @@ SimulationResult Simulate(const Scenario& scenario) {
   double next_record = 0.0;
   const ClosedLoop<double> lyapunov(scenario, scenario.schedule);
   auto sink = [&](double t, const State<double>& x, const StageOutputs<double>& out, double h) {
-    const Vector3d e = out.plant.foot_H - out.desired.position_H;
+    const Vector3d e = out.plant.terms.foot_H - out.desired.position_H;
     acc.Add(e, out.force, out.force_hat, out.tau, h);
     if (interval > 0.0 && t < next_record - 1e-9 * scenario.integration.dt_s && h > 0.0) return;
     next_record += interval;
     Sample s;
     s.t_s = t;
     s.desired_foot_m = out.desired.position_H;
-    s.foot_m = out.plant.foot_H;
+    s.foot_m = out.plant.terms.foot_H;
     s.error_m = e;
     s.theta_rad = x.theta;
     s.thetad_rad_per_s = x.thetad;
     s.tau_Nm = out.tau;
     s.force_N = out.force;
     s.force_hat_N = out.force_hat;
-    s.lyapunov_V = lyapunov.Lyapunov(t, e, out.plant.foot_velocity_H - out.desired.velocity_H);
+    s.lyapunov_V = lyapunov.Lyapunov(t, e, out.plant.terms.foot_velocity_H - out.desired.velocity_H);
     s.swing = out.desired.swing;
     result.samples.push_back(s);
   };
@@ -182,7 +182,7 @@ Metrics SimulateMetrics(const Scenario& scenario, std::string* failure) {
   Prepare(scenario);
   MetricsAccumulator acc;
   auto sink = [&](double, const State<double>&, const StageOutputs<double>& out, double h) {
-    acc.Add(out.plant.foot_H - out.desired.position_H, out.force, out.force_hat, out.tau, h);
+    acc.Add(out.plant.terms.foot_H - out.desired.position_H, out.force, out.force_hat, out.tau, h);
   };
   const RunFailure f = RunClosedLoop<double>(scenario, scenario.schedule, sink);
   if (failure) *failure = f.failed ? f.message : std::string();

@@ -198,15 +198,25 @@ void EvaluateDynamics(const LegModel& leg, const Vec3<T>& theta, const Vec3<T>& 
   const T s3 = sin(theta[2]), c3 = cos(theta[2]);
   const T s23 = s2 * c3 + c2 * s3, c23 = c2 * c3 - s2 * s3;
   const T zero(0.0);
-  auto x_cross = [&](const Vec3<T>& v) { return Vec3<T>(zero, -v[2], v[1]); };  // x × v
-  auto y_cross = [&](const Vec3<T>& v) { return Vec3<T>(v[2], zero, -v[0]); };  // y × v
   // Ry(a) v, for the thigh (a = theta2) and calf (a = theta2 + theta3) frames.
   auto rot_y = [](const T& c, const T& s, const Vector3d& v) {
     return Vec3<T>(c * v[0] + s * v[2], T(v[1]), -s * v[0] + c * v[2]);
   };
-  Mat3<T> Ry2, Ry23;
-  Ry2 << c2, zero, s2, zero, T(1.0), zero, -s2, zero, c2;
-  Ry23 << c23, zero, s23, zero, T(1.0), zero, -s23, zero, c23;
+  // Ry(a) I Ry(a)^T written out: a turn about y keeps I_yy, turns (I_xy, I_zy)
+  // as a vector and the x-z block as a 2x2 tensor (a third of the flops of
+  // two 3x3 products).
+  auto turn_inertia = [](const T& c, const T& s, const Matrix3d& I) {
+    const double xx = I(0, 0), xz = I(0, 2), zz = I(2, 2), xy = I(0, 1), zy = I(2, 1);
+    const T cc = c * c, ss = s * s, cs = c * s;
+    Mat3<T> R;
+    R(0, 0) = cc * xx + T(2.0) * cs * xz + ss * zz;
+    R(2, 2) = ss * xx - T(2.0) * cs * xz + cc * zz;
+    R(0, 2) = R(2, 0) = cs * (zz - xx) + (cc - ss) * xz;
+    R(0, 1) = R(1, 0) = c * xy + s * zy;
+    R(2, 1) = R(1, 2) = -s * xy + c * zy;
+    R(1, 1) = T(I(1, 1));
+    return R;
+  };
 
   // Joint origins, foot and centres of mass in P (o1 = 0).
   const Vec3<T> o2(zero, T(-l1), zero);
@@ -217,65 +227,89 @@ void EvaluateDynamics(const LegModel& leg, const Vec3<T>& theta, const Vec3<T>& 
   const Vec3<T> r3 = rot_y(c23, s23, leg.link[2].com_m);  // p3 - o3
   const Vec3<T> p2 = o2 + r2, p3 = o3 + r3;
   const Mat3<T> I1 = leg.link[0].inertia_kgm2.template cast<T>();
-  const Mat3<T> I2 = Ry2 * leg.link[1].inertia_kgm2.template cast<T>() * Ry2.transpose();
-  const Mat3<T> I3 = Ry23 * leg.link[2].inertia_kgm2.template cast<T>() * Ry23.transpose();
+  const Mat3<T> I2 = turn_inertia(c2, s2, leg.link[1].inertia_kgm2);
+  const Mat3<T> I3 = turn_inertia(c23, s23, leg.link[2].inertia_kgm2);
 
-  // Centre-of-mass Jacobian columns j_ij (link i, joint j): a_j × (p_i - o_j).
-  const Vec3<T> j11 = x_cross(p1);
-  const Vec3<T> j21 = x_cross(p2), j22 = y_cross(r2);
-  const Vec3<T> j31 = x_cross(p3), j32 = y_cross(p3 - o2), j33 = y_cross(r3);
+  // Centre-of-mass Jacobian columns, a_j x (p_i - o_j), have a zero entry
+  // each (x x v = (0, -v_z, v_y), y x v = (v_z, 0, -v_x)); IEEE arithmetic
+  // may not drop a product with a literal zero, so the dot products below
+  // are written out on the non-zero entries.
+  auto xx_dot = [](const Vec3<T>& a, const Vec3<T>& b) { return a[1] * b[1] + a[2] * b[2]; };
+  auto xy_dot = [](const Vec3<T>& a, const Vec3<T>& b) { return -a[1] * b[0]; };
+  auto yy_dot = [](const Vec3<T>& a, const Vec3<T>& b) { return a[0] * b[0] + a[2] * b[2]; };
+  const Vec3<T> q2c = p3 - o2;  // calf centre of mass from the hip pitch joint
 
   // M = sum m Jv^T Jv + Jw^T I Jw, with Jw = [x], [x y], [x y y] (SPEC 2).
   Mat3<T>& M = out->M;
-  M(0, 0) = m1 * j11.squaredNorm() + m2 * j21.squaredNorm() + m3 * j31.squaredNorm() + I1(0, 0) +
+  M(0, 0) = m1 * xx_dot(p1, p1) + m2 * xx_dot(p2, p2) + m3 * xx_dot(p3, p3) + I1(0, 0) +
             I2(0, 0) + I3(0, 0);
-  M(0, 1) = m2 * j21.dot(j22) + m3 * j31.dot(j32) + I2(0, 1) + I3(0, 1);
-  M(0, 2) = m3 * j31.dot(j33) + I3(0, 1);
-  M(1, 1) = m2 * j22.squaredNorm() + m3 * j32.squaredNorm() + I2(1, 1) + I3(1, 1);
-  M(1, 2) = m3 * j32.dot(j33) + I3(1, 1);
-  M(2, 2) = m3 * j33.squaredNorm() + I3(1, 1);
+  M(0, 1) = m2 * xy_dot(p2, r2) + m3 * xy_dot(p3, q2c) + I2(0, 1) + I3(0, 1);
+  M(0, 2) = m3 * xy_dot(p3, r3) + I3(0, 1);
+  M(1, 1) = m2 * yy_dot(r2, r2) + m3 * yy_dot(q2c, q2c) + I2(1, 1) + I3(1, 1);
+  M(1, 2) = m3 * yy_dot(q2c, r3) + I3(1, 1);
+  M(2, 2) = m3 * yy_dot(r3, r3) + I3(1, 1);
   M(1, 0) = M(0, 1);
   M(2, 0) = M(0, 2);
   M(2, 1) = M(1, 2);
 
-  // G_j = g sum_i m_i j_ij . z_H, with z_H = (0, s1, c1) in P.
-  const Vec3<T> up(zero, s1, c1);
+  // G_j = g sum_i m_i (a_j x (p_i - o_j)) . z_H, with z_H = (0, s1, c1) in P:
+  // (x x v) . z_H = v_y c1 - v_z s1 and (y x v) . z_H = -v_x c1.
   const double g = kGravity_m_per_s2;
-  out->gravity = Vec3<T>(g * (m1 * j11.dot(up) + m2 * j21.dot(up) + m3 * j31.dot(up)),
-                         g * (m2 * j22.dot(up) + m3 * j32.dot(up)), g * m3 * j33.dot(up));
+  auto x_up = [&](const Vec3<T>& v) { return v[1] * c1 - v[2] * s1; };
+  out->gravity = Vec3<T>(g * (m1 * x_up(p1) + m2 * x_up(p2) + m3 * x_up(p3)),
+                         -g * c1 * (m2 * r2[0] + m3 * q2c[0]), -g * c1 * m3 * r3[0]);
 
-  // Newton-Euler with thetadd = 0 and no gravity: C thetad, and Jdot thetad.
+  // Newton-Euler with thetadd = 0 and no gravity, for C thetad and Jdot
+  // thetad. In P: w1 = (q1, 0, 0), w2 = (q1, q2, 0), w3 = (q1, q2 + q3, 0),
+  // wdot2 = (0, 0, q1 q2), wdot3 = (0, 0, q1 (q2 + q3)); the products with
+  // their zero entries are left out.
   const T& q1 = thetad[0];
-  const T& q2 = thetad[1];
-  const T& q3 = thetad[2];
-  const Vec3<T> w1(q1, zero, zero), w2(q1, q2, zero), w3(q1, q2 + q3, zero);
-  const Vec3<T> wd2(zero, zero, q1 * q2), wd3(zero, zero, q1 * (q2 + q3));
+  const T q2 = thetad[1];
+  const T q23 = thetad[1] + thetad[2];
+  const T wz2 = q1 * q2, wz3 = q1 * q23;
+  // (a, b, 0) x v and (0, 0, c) x v.
+  auto w_cross = [](const T& a, const T& b, const Vec3<T>& v) {
+    return Vec3<T>(b * v[2], -a * v[2], a * v[1] - b * v[0]);
+  };
+  auto z_cross = [&](const T& c, const Vec3<T>& v) { return Vec3<T>(-c * v[1], c * v[0], zero); };
+  // Centripetal plus tangential acceleration of a point at r from the joint.
+  auto accel = [&](const T& a, const T& b, const T& c, const Vec3<T>& r) {
+    return Vec3<T>(z_cross(c, r) + w_cross(a, b, w_cross(a, b, r)));
+  };
   const Vec3<T> d23 = o3 - o2, d3f = foot - o3;
-  const Vec3<T> a_o2 = w1.cross(w1.cross(o2));
-  const Vec3<T> a_o3 = a_o2 + wd2.cross(d23) + w2.cross(w2.cross(d23));
-  const Vec3<T> a_foot = a_o3 + wd3.cross(d3f) + w3.cross(w3.cross(d3f));
-  const Vec3<T> F1 = m1 * w1.cross(w1.cross(p1));
-  const Vec3<T> F2 = m2 * (a_o2 + wd2.cross(r2) + w2.cross(w2.cross(r2)));
-  const Vec3<T> F3 = m3 * (a_o3 + wd3.cross(r3) + w3.cross(w3.cross(r3)));
-  const Vec3<T> N1 = w1.cross(I1 * w1);
-  const Vec3<T> N2 = I2 * wd2 + w2.cross(I2 * w2);
-  const Vec3<T> N3 = I3 * wd3 + w3.cross(I3 * w3);
+  const Vec3<T> a_o2(zero, l1 * q1 * q1, zero);  // w1 x (w1 x o2), o2 = (0, -l1, 0)
+  const Vec3<T> a_o3 = a_o2 + accel(q1, q2, wz2, d23);
+  const Vec3<T> a_foot = a_o3 + accel(q1, q23, wz3, d3f);
+  const Vec3<T> F1 = m1 * w_cross(q1, zero, w_cross(q1, zero, p1));
+  const Vec3<T> F2 = m2 * (a_o2 + accel(q1, q2, wz2, r2));
+  const Vec3<T> F3 = m3 * (a_o3 + accel(q1, q23, wz3, r3));
+  // N = I wdot + w x (I w).
+  auto euler = [&](const Mat3<T>& I, const T& a, const T& b, const T& c) {
+    const Vec3<T> Iw(I(0, 0) * a + I(0, 1) * b, I(1, 0) * a + I(1, 1) * b,
+                     I(2, 0) * a + I(2, 1) * b);
+    return Vec3<T>(c * I.col(2) + w_cross(a, b, Iw));
+  };
+  const Vec3<T> N1 = w_cross(q1, zero, Vec3<T>(I1(0, 0) * q1, I1(1, 0) * q1, I1(2, 0) * q1));
+  const Vec3<T> N2 = euler(I2, q1, q2, wz2);
+  const Vec3<T> N3 = euler(I3, q1, q23, wz3);
+  // Inward pass: moments about each joint.
   const Vec3<T> n3 = N3 + r3.cross(F3);
-  const Vec3<T> f3 = F3;
-  const Vec3<T> n2 = N2 + r2.cross(F2) + n3 + d23.cross(f3);
-  const Vec3<T> f2 = F2 + f3;
-  const Vec3<T> n1 = N1 + p1.cross(F1) + n2 + o2.cross(f2);
-  out->coriolis = Vec3<T>(n1[0], n2[1], n3[1]);
+  const Vec3<T> n2 = N2 + r2.cross(F2) + n3 + d23.cross(F3);
+  const Vec3<T> f2 = F2 + F3;
+  // Only the x entry of the hip moment is a joint torque.
+  const T n1x = N1[0] + (p1[1] * F1[2] - p1[2] * F1[1]) + n2[0] + (-l1) * f2[2];
+  out->coriolis = Vec3<T>(n1x, n2[1], n3[1]);
 
   // Back to H: R1 v = (v_x, c1 v_y - s1 v_z, s1 v_y + c1 v_z).
-  auto to_H = [&](const Vec3<T>& v) {
-    return Vec3<T>(v[0], c1 * v[1] - s1 * v[2], s1 * v[1] + c1 * v[2]);
+  auto to_H = [&](const T& x, const T& y, const T& z) {
+    return Vec3<T>(x, c1 * y - s1 * z, s1 * y + c1 * z);
   };
-  out->foot_H = to_H(foot);
-  out->J.col(0) = to_H(x_cross(foot));
-  out->J.col(1) = to_H(y_cross(foot - o2));
-  out->J.col(2) = to_H(y_cross(d3f));
-  out->Jdot_thetadot = to_H(a_foot);
+  const Vec3<T> d2f = foot - o2;
+  out->foot_H = to_H(foot[0], foot[1], foot[2]);
+  out->J.col(0) = to_H(zero, -foot[2], foot[1]);
+  out->J.col(1) = to_H(d2f[2], zero, -d2f[0]);
+  out->J.col(2) = to_H(d3f[2], zero, -d3f[0]);
+  out->Jdot_thetadot = to_H(a_foot[0], a_foot[1], a_foot[2]);
   out->foot_velocity_H = out->J * thetad;
 }
 

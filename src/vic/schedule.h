@@ -31,10 +31,13 @@ struct FourierMatrixSeries {
   /// The n-th time derivative A^(n)(t) (n = 0 is the value), for base
   /// angular frequency omega in rad/s. Allocation-free.
   Mat3<T> Evaluate(double omega, double t, int n = 0) const {
-    using std::cos;
-    using std::sin;
+    return EvaluateTrig(omega, std::cos(omega * t), std::sin(omega * t), n);
+  }
+
+  /// The same from c1 = cos(w t), s1 = sin(w t), so that several series at
+  /// one time share a single cos/sin evaluation.
+  Mat3<T> EvaluateTrig(double omega, double c1, double s1, int n = 0) const {
     Mat3<T> out = (n == 0) ? constant : Mat3<T>::Zero().eval();
-    const double c1 = std::cos(omega * t), s1 = std::sin(omega * t);
     double ck = 1.0, sk = 0.0;  // cos(k w t), sin(k w t) by the angle-sum recurrence
     for (int k = 1; k <= harmonics(); ++k) {
       const double c = ck * c1 - sk * s1, s = sk * c1 + ck * s1;

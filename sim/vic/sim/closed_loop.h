@@ -36,13 +36,25 @@ struct State {
 /// controller's outputs and the forces. Positions in m, forces in N, frame H.
 template <typename T>
 struct StageOutputs {
-  DynamicsTerms<T> plant;
+  FactoredModel<T> plant;  ///< the plant's terms (plant.terms) and inverses
   GaitSample desired;
   Vec3<T> tau;        ///< applied joint torque, N m
   Vec3<T> force;      ///< true contact force, N
   Vec3<T> force_hat;  ///< the controller's estimate, N
   Vec3<T> thetadd;    ///< rad/s^2
   Vec3<T> zdot;       ///< observer rate (continuous control only), N/s
+};
+
+/// What a stage needs that depends on time only: the desired foot motion
+/// and the gains. RK4's two midpoint stages share one.
+template <typename T>
+struct StageInputs {
+  double t = 0.0;        ///< stage time, s
+  double t_phase = 0.0;  ///< the step's midpoint: selects gait phase and ground cycle
+  bool swing = false;    ///< the gait phase of t_phase
+  GaitSample desired;
+  ImpedanceGains<T> gains;
+  Mat3<T> H_inv;  ///< gains.H^-1, 1/kg
 };
 
 /// The closed loop of one scenario. Immutable during a run except for the
@@ -69,19 +81,26 @@ class ClosedLoop {
 
   ImpedanceGains<T> GainsAt(double t) const {
     const double w = schedule_.omega_rad_per_s;
-    return {schedule_.H.Evaluate(w, t), schedule_.D.Evaluate(w, t), schedule_.K.Evaluate(w, t)};
+    const double c = std::cos(w * t), s = std::sin(w * t);
+    return {schedule_.H.EvaluateTrig(w, c, s), schedule_.D.EvaluateTrig(w, c, s),
+            schedule_.K.EvaluateTrig(w, c, s)};
   }
 
   /// Contact force on the foot (N, frame H) at time t for the plant's foot;
   /// `t_phase` selects the gait phase and ground cycle (the step's midpoint).
   Vec3<T> ContactForce(double t_phase, const DynamicsTerms<T>& plant) const {
+    return ContactForce(t_phase, gait_.InSwing(t_phase), plant);
+  }
+
+  /// The same with the gait phase of t_phase already known.
+  Vec3<T> ContactForce(double t_phase, bool swing, const DynamicsTerms<T>& plant) const {
     const EnvironmentOptions& env = s_.environment;
     Vec3<T> f = Vec3<T>::Zero();
     switch (env.kind) {
       case EnvironmentKind::kFree:
         break;
       case EnvironmentKind::kStanceForce:
-        if (!gait_.InSwing(t_phase)) f = env.stance_force_N.template cast<T>();
+        if (!swing) f = env.stance_force_N.template cast<T>();
         break;
       case EnvironmentKind::kGround: {
         const GroundCycle& g = GroundAt(t_phase);
@@ -128,37 +147,66 @@ class ClosedLoop {
   /// The state derivative at stage time t of a step whose midpoint is
   /// t_phase. Continuous control evaluates the controller here; a
   /// fixed-rate controller applies its held torque.
+  StageInputs<T> InputsAt(double t, double t_phase) const {
+    StageInputs<T> in;
+    in.t = t;
+    in.t_phase = t_phase;
+    in.desired = gait_.EvaluateInPhaseOf(t, t_phase);
+    in.swing = in.desired.swing;
+    if (continuous_) {
+      in.gains = GainsAt(t);
+      in.H_inv = in.gains.H.inverse();
+    }
+    return in;
+  }
+
   void Derivative(double t, double t_phase, const State<T>& x, State<T>* xdot,
                   StageOutputs<T>* out) const {
-    EvaluateDynamics(s_.plant, x.theta, x.thetad, &out->plant);
-    out->desired = gait_.EvaluateInPhaseOf(t, t_phase);
-    out->force = ContactForce(t_phase, out->plant);
+    Derivative(InputsAt(t, t_phase), x, xdot, out);
+  }
+
+  void Derivative(const StageInputs<T>& in, const State<T>& x, State<T>* xdot,
+                  StageOutputs<T>* out) const {
+    FactoredModel<T>& plant = out->plant;
+    EvaluateDynamics(s_.plant, x.theta, x.thetad, &plant.terms);
+    plant.FactorM();
+    out->desired = in.desired;
+    out->force = ContactForce(in.t_phase, in.swing, plant.terms);
     if (continuous_) {
-      const DynamicsTerms<T>* model = &out->plant;
-      DynamicsTerms<T> own;
+      FactoredModel<T>* model = &plant;
+      FactoredModel<T> own;
       if (!s_.controller.share_plant_model || noise_) {
         EvaluateDynamics(s_.controller_model, Vec3<T>(x.theta + noise_theta_.template cast<T>()),
-                         Vec3<T>(x.thetad + noise_thetad_.template cast<T>()), &own);
+                         Vec3<T>(x.thetad + noise_thetad_.template cast<T>()), &own.terms);
         model = &own;
       }
+      model->FactorJ();
       switch (s_.controller.force_feedback) {
-        case ForceFeedback::kObserver: out->force_hat = observer_.Estimate(x.z, *model); break;
+        case ForceFeedback::kObserver: out->force_hat = observer_.Estimate(x.z, model->terms); break;
         case ForceFeedback::kExact: out->force_hat = out->force; break;
         case ForceFeedback::kNone: out->force_hat.setZero(); break;
       }
-      out->tau = Saturate(ImpedanceControlTorque(*model, out->desired, GainsAt(t), out->force_hat));
-      out->zdot = (s_.controller.force_feedback == ForceFeedback::kObserver)
-                      ? observer_.Rate(x.z, *model, out->tau)
-                      : Vec3<T>::Zero().eval();
+      Vec3<T> v;
+      const Vec3<T> tau =
+          ImpedanceControlTorque(*model, in.desired, in.gains, out->force_hat,
+                                 static_cast<TrackingError<T>*>(nullptr), &v, &in.H_inv);
+      out->tau = Saturate(tau);
+      if (s_.controller.force_feedback != ForceFeedback::kObserver) {
+        out->zdot.setZero();
+      } else if (out->tau == tau) {
+        out->zdot = observer_.RateUnsaturated(v);
+      } else {
+        if (model != &plant) own.FactorM();
+        out->zdot = observer_.Rate(x.z, *model, out->tau);
+      }
     } else {
       out->tau = held_tau_;
       out->force_hat = held_force_hat_;
       out->zdot.setZero();
     }
     // Plant [4]: M thetadd = tau + J^T f_ext - C thetad - G.
-    const Vec3<T> rhs = out->tau + out->plant.J.transpose() * out->force - out->plant.coriolis -
-                        out->plant.gravity;
-    out->thetadd = out->plant.M.llt().solve(rhs);
+    const DynamicsTerms<T>& p = plant.terms;
+    out->thetadd = plant.M_inv * (out->tau + p.J.transpose() * out->force - p.coriolis - p.gravity);
     xdot->theta = x.thetad;
     xdot->thetad = out->thetadd;
     xdot->z = out->zdot;
@@ -175,12 +223,13 @@ class ClosedLoop {
       r->thetad = a.thetad + c * d.thetad;
       r->z = a.z + c * d.z;
     };
+    const StageInputs<T> mid = InputsAt(t + 0.5 * h, t_phase);
     axpy(x, 0.5 * h, k1, &tmp);
-    Derivative(t + 0.5 * h, t_phase, tmp, &k2, &scratch);
+    Derivative(mid, tmp, &k2, &scratch);
     axpy(x, 0.5 * h, k2, &tmp);
-    Derivative(t + 0.5 * h, t_phase, tmp, &k3, &scratch);
+    Derivative(mid, tmp, &k3, &scratch);
     axpy(x, h, k3, &tmp);
-    Derivative(t + h, t_phase, tmp, &k4, &scratch);
+    Derivative(InputsAt(t + h, t_phase), tmp, &k4, &scratch);
     const double w = h / 6.0;
     x_next->theta = x.theta + w * (k1.theta + 2.0 * (k2.theta + k3.theta) + k4.theta);
     x_next->thetad = x.thetad + w * (k1.thetad + 2.0 * (k2.thetad + k3.thetad) + k4.thetad);
@@ -194,24 +243,23 @@ class ClosedLoop {
   void ControlUpdate(double t, double period, const State<T>& x, const Vec3<T>& force_true,
                      Vec3<T>* z, bool first) {
     DrawNoise();
-    DynamicsTerms<T> model;
+    FactoredModel<T> model;
     EvaluateDynamics(s_.controller_model, Vec3<T>(x.theta + noise_theta_.template cast<T>()),
-                     Vec3<T>(x.thetad + noise_thetad_.template cast<T>()), &model);
+                     Vec3<T>(x.thetad + noise_thetad_.template cast<T>()), &model.terms);
+    model.Factor();  // the observer's implicit step needs both inverses
     switch (s_.controller.force_feedback) {
       case ForceFeedback::kObserver: {
         if (first) {
-          *z = observer_.InitialState(model);
+          *z = observer_.InitialState(model.terms);
         } else {
           // (I + Tc L) z+ = z + Tc L (w - p): unconditionally stable for the
           // observer's fast rates (eigenvalues of L up to ~1e3 1/s).
-          Mat3<T> L;
-          Vec3<T> w;
-          observer_.Terms(model, held_tau_, &L, &w);
-          const Vec3<T> p = observer_.X_inv.template cast<T>() * model.foot_velocity_H;
+          const Mat3<T> L = observer_.Gain(model);
+          const Vec3<T> rhs = observer_.Drive(model, held_tau_) - observer_.Momentum(model.terms);
           const Mat3<T> A = Mat3<T>::Identity() + period * L;
-          *z = A.partialPivLu().solve(Vec3<T>(*z + period * (L * (w - p))));
+          *z = A.partialPivLu().solve(Vec3<T>(*z + period * (L * rhs)));
         }
-        held_force_hat_ = observer_.Estimate(*z, model);
+        held_force_hat_ = observer_.Estimate(*z, model.terms);
         break;
       }
       case ForceFeedback::kExact: held_force_hat_ = force_true; break;
@@ -308,8 +356,7 @@ RunFailure RunClosedLoop(const Scenario& s, const ImpedanceScheduleT<T>& schedul
   if (continuous && observer) {
     DynamicsTerms<T> m;
     EvaluateDynamics(s.controller_model, x.theta, x.thetad, &m);
-    DisturbanceObserver<T> obs(s.controller.observer_gain_X);
-    x.z = obs.InitialState(m);
+    x.z = DisturbanceObserver<T>(s.controller.observer_gain_X).InitialState(m);
   }
   double t = 0.0;
   double next_switch = gait.NextPhaseSwitch(0.0);
@@ -331,9 +378,9 @@ RunFailure RunClosedLoop(const Scenario& s, const ImpedanceScheduleT<T>& schedul
     h = std::min(h, next_switch - t);
     if (!continuous) h = std::min(h, next_tick - t);
     loop.Derivative(t, t + 0.5 * h, x, &k1, &out);
-    if (std::abs(ToDouble(out.plant.J.determinant())) < singular_det) {
+    if (std::abs(ToDouble(out.plant.terms.J.determinant())) < singular_det) {
       std::ostringstream m;
-      m << "singular pose at t = " << t << " s: det J = " << ToDouble(out.plant.J.determinant())
+      m << "singular pose at t = " << t << " s: det J = " << ToDouble(out.plant.terms.J.determinant())
         << " (knee straight or folded, or foot level with the hip axis)";
       failure = {true, t, m.str()};
       break;
@@ -344,12 +391,12 @@ RunFailure RunClosedLoop(const Scenario& s, const ImpedanceScheduleT<T>& schedul
       // Contact event: if the foot crosses the ground inside the step, end
       // the step at the crossing (cubic Hermite of the foot height).
       const double t_phase = t + 0.5 * h;
-      const double p0 = loop.Penetration(t_phase, out.plant.foot_H);
+      const double p0 = loop.Penetration(t_phase, out.plant.terms.foot_H);
       const Vector3d th1 = Vec3<T>(x_next.theta).unaryExpr([](const T& v) { return ToDouble(v); });
       const Vector3d thd1 = Vec3<T>(x_next.thetad).unaryExpr([](const T& v) { return ToDouble(v); });
       const double p1 = loop.Penetration(t_phase, ForwardKinematics(s.plant, th1).template cast<T>());
       if ((p0 > 0.0) != (p1 > 0.0)) {
-        const double v0 = -ToDouble(out.plant.foot_velocity_H[2]) * h;
+        const double v0 = -ToDouble(out.plant.terms.foot_velocity_H[2]) * h;
         const double v1 = -(FootJacobian(s.plant, th1) * thd1)[2] * h;
         auto hermite = [&](double u) {
           const double u2 = u * u, u3 = u2 * u;
