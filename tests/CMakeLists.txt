@@ -11,6 +11,20 @@ function(vic_add_test name)
 endfunction()
 
 # src/ (library)
+vic_add_test(leg_model_test vic_core)
+vic_add_test(leg_dynamics_test vic_core Ceres::ceres)
+vic_add_test(gait_test vic_core)
+vic_add_test(schedule_test vic_core Ceres::ceres)
+vic_add_test(stability_conditions_test vic_core Ceres::ceres)
+vic_add_test(certifier_test vic_core)
+vic_add_test(gain_table_test vic_core vic_io)
 # sim/
+vic_add_test(simulator_test vic_sim Ceres::ceres)
 # designer/
 # io/ and the command line
+vic_add_test(io_test vic_io vic_sim vic_core)
+vic_add_test(cli_test vic_io vic_sim vic_core)
+add_dependencies(cli_test vic)
+vic_add_test(schedule_io_test vic_io vic_core)
+vic_add_test(verify_cli_test vic_io nlohmann_json::nlohmann_json)
+add_dependencies(verify_cli_test vic)

@@ -16,6 +16,8 @@
 #include "vic/gait.h"
 #include "vic/impedance_controller.h"
 #include "vic/leg_dynamics.h"
+// The definitions, so the loop runs on any scalar and the step inlines them.
+#include "vic/leg_dynamics_impl.h"
 #include "vic/schedule.h"
 #include "vic/sim/scenario.h"
 
