@@ -11,6 +11,7 @@ function(vic_add_test name)
 endfunction()
 
 # src/ (library)
+vic_add_test(impedance_controller_test vic_core Ceres::ceres)
 vic_add_test(leg_model_test vic_core)
 vic_add_test(leg_dynamics_test vic_core Ceres::ceres)
 vic_add_test(gait_test vic_core)
