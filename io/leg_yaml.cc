@@ -1,0 +1,178 @@
+#include "vic/io/leg_yaml.h"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <sstream>
+
+#include "vic/io/atomic_file.h"
+#include "vic/io/input_error.h"
+
+namespace vic::io {
+namespace {
+
+// Accepted asymmetry of a 3x3 inertia list, relative to its norm: URDF
+// figures carry 6-9 digits, so anything above this is a typing error.
+constexpr double kInertiaSymmetryRelTol = 1e-9;
+// Smallest eigenvalue accepted as >= 0, relative to the largest (round-off
+// of a rod's exact zero along its axis).
+constexpr double kInertiaPsdRelTol = 1e-12;
+
+// Direction of each link in its own frame and the axis of its rod (SPEC 1).
+const Vector3d kLinkDirection[3] = {-Vector3d::UnitY(), -Vector3d::UnitZ(), -Vector3d::UnitZ()};
+constexpr int kRodAxis[3] = {1, 2, 2};
+
+Matrix3d ReadInertia(const YamlNode& node) {
+  Matrix3d I;
+  if (node.IsMap()) {
+    node.CheckKeys({"ixx", "ixy", "ixz", "iyy", "iyz", "izz"});
+    const double xx = node.Required("ixx").Number("kg m^2"),
+                 xy = node.Required("ixy").Number("kg m^2"),
+                 xz = node.Required("ixz").Number("kg m^2"),
+                 yy = node.Required("iyy").Number("kg m^2"),
+                 yz = node.Required("iyz").Number("kg m^2"),
+                 zz = node.Required("izz").Number("kg m^2");
+    I << xx, xy, xz, xy, yy, yz, xz, yz, zz;
+  } else if (node.IsSequence() && node.node().size() == 6) {
+    double v[6];
+    const std::vector<YamlNode> e = node.Elements();
+    for (int i = 0; i < 6; ++i) v[i] = e[i].Number("kg m^2");
+    I << v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5];
+  } else if (node.IsSequence() && node.node().size() == 3) {
+    I = node.Matrix3("kg m^2");
+    if ((I - I.transpose()).norm() > kInertiaSymmetryRelTol * I.norm()) {
+      node.Fail("expected a symmetric inertia tensor, got an asymmetric 3x3 matrix");
+    }
+    I = 0.5 * (I + I.transpose());
+  } else {
+    node.Fail(
+        "expected an inertia tensor in kg m^2 about the centre of mass: 6 numbers "
+        "[ixx, ixy, ixz, iyy, iyz, izz], a 3x3 list of rows or {ixx: ..., izz: ...}, got " +
+        node.Describe());
+  }
+  const Eigen::Vector3d eig = Eigen::SelfAdjointEigenSolver<Matrix3d>(I).eigenvalues();
+  if (eig.minCoeff() < -kInertiaPsdRelTol * std::max(eig.maxCoeff(), 0.0)) {
+    std::ostringstream m;
+    m << "expected a positive semi-definite inertia tensor, got one with eigenvalue "
+      << eig.minCoeff() << " kg m^2";
+    node.Fail(m.str());
+  }
+  return I;
+}
+
+// Adds a rigid body (mass m_b, centre c_b, inertia I_b about c_b, all in
+// the link frame) to `link`: the merged centre of mass and, by the
+// parallel-axis theorem, the merged inertia about it.
+void MergeBody(double m_b, const Vector3d& c_b, const Matrix3d& I_b, LinkInertia* link) {
+  const double m_a = link->mass_kg, m = m_a + m_b;
+  const Vector3d c = (m_a * link->com_m + m_b * c_b) / m;
+  auto shift = [](double mass, const Vector3d& d) -> Matrix3d {
+    return mass * (d.squaredNorm() * Matrix3d::Identity() - d * d.transpose());
+  };
+  link->inertia_kgm2 = link->inertia_kgm2 + shift(m_a, link->com_m - c) + I_b + shift(m_b, c_b - c);
+  link->com_m = c;
+  link->mass_kg = m;
+}
+
+LinkInertia ReadLink(const YamlNode& node, int i, double* length_m) {
+  node.CheckKeys({"length_m", "mass_kg", "com_m", "inertia_kgm2", "attached_bodies"});
+  *length_m = node.Required("length_m").Positive("m");
+  LinkInertia link;
+  link.mass_kg = node.Required("mass_kg").Positive("kg");
+  const auto com = node.Optional("com_m");
+  link.com_m = com ? com->Vector3("m") : Vector3d(0.5 * *length_m * kLinkDirection[i]);
+  const auto inertia = node.Optional("inertia_kgm2");
+  link.inertia_kgm2 =
+      inertia ? ReadInertia(*inertia) : SlenderRodInertia(link.mass_kg, *length_m, kRodAxis[i]);
+  if (const auto bodies = node.Optional("attached_bodies")) {
+    for (const YamlNode& body : bodies->Elements()) {
+      body.CheckKeys({"name", "mass_kg", "com_m", "inertia_kgm2"});
+      if (const auto name = body.Optional("name")) name->String();
+      const double m = body.Required("mass_kg").Positive("kg");
+      const Vector3d c = body.Required("com_m").Vector3("m");
+      const auto I = body.Optional("inertia_kgm2");
+      MergeBody(m, c, I ? ReadInertia(*I) : Matrix3d::Zero().eval(), &link);
+    }
+  }
+  return link;
+}
+
+void WriteVector(std::ostream& out, const Vector3d& v) {
+  out << "[" << FormatYamlNumber(v.x()) << ", " << FormatYamlNumber(v.y()) << ", "
+      << FormatYamlNumber(v.z()) << "]";
+}
+
+}  // namespace
+
+LegModel ReadLeg(const YamlNode& node) {
+  node.CheckKeys({"name", "links", "torque_limit_Nm"});
+  LegModel leg;
+  if (const auto name = node.Optional("name")) {
+    leg.name = name->String();
+  } else if (!node.file().empty() && node.path().empty()) {
+    leg.name = std::filesystem::path(node.file()).stem().string();
+  }
+  const YamlNode links = node.Required("links");
+  links.CheckKeys({kLegLinkNames[0], kLegLinkNames[1], kLegLinkNames[2]});
+  for (int i = 0; i < 3; ++i) {
+    leg.link[i] = ReadLink(links.Required(kLegLinkNames[i]), i, &leg.length_m[i]);
+  }
+  if (const auto limits = node.Optional("torque_limit_Nm")) {
+    if (!limits->IsSequence() || limits->node().size() != 3) {
+      limits->Fail(
+          "expected a list of 3 joint torque limits > 0 in N m (hip roll, hip pitch, "
+          "knee; .inf for none), got " +
+          limits->Describe());
+    }
+    const std::vector<YamlNode> e = limits->Elements();
+    for (int i = 0; i < 3; ++i) leg.torque_limit_Nm[i] = e[i].PositiveOrInfinity("N m");
+  }
+  std::string why;
+  if (!leg.IsValid(&why)) throw InputError(node.file(), node.path(), why);
+  return leg;
+}
+
+LegModel LoadLegYaml(const std::string& path) { return ReadLeg(YamlNode::LoadFile(path)); }
+
+std::string LegToYaml(const LegModel& leg, const std::string& comment) {
+  std::ostringstream out;
+  if (!comment.empty()) {
+    std::istringstream lines(comment);
+    for (std::string line; std::getline(lines, line);) out << "# " << line << "\n";
+  }
+  // Quoted so that any name (a colon, a leading '#') reads back as text.
+  std::string name;
+  for (char c : leg.name)
+    name += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+  out << "name: \"" << name << "\"\n";
+  out << "links:\n";
+  for (int i = 0; i < 3; ++i) {
+    const LinkInertia& b = leg.link[i];
+    const Matrix3d& I = b.inertia_kgm2;
+    out << "  " << kLegLinkNames[i] << ":\n"
+        << "    length_m: " << FormatYamlNumber(leg.length_m[i]) << "\n"
+        << "    mass_kg: " << FormatYamlNumber(b.mass_kg) << "\n"
+        << "    com_m: ";
+    WriteVector(out, b.com_m);
+    out << "\n    inertia_kgm2: [" << FormatYamlNumber(I(0, 0)) << ", " << FormatYamlNumber(I(0, 1))
+        << ", " << FormatYamlNumber(I(0, 2)) << ", " << FormatYamlNumber(I(1, 1)) << ", "
+        << FormatYamlNumber(I(1, 2)) << ", " << FormatYamlNumber(I(2, 2))
+        << "]  # ixx, ixy, ixz, iyy, iyz, izz\n";
+  }
+  bool any_limit = false;
+  for (double l : leg.torque_limit_Nm) any_limit = any_limit || std::isfinite(l);
+  if (any_limit) {
+    out << "torque_limit_Nm: [" << FormatYamlNumber(leg.torque_limit_Nm[0]) << ", "
+        << FormatYamlNumber(leg.torque_limit_Nm[1]) << ", "
+        << FormatYamlNumber(leg.torque_limit_Nm[2]) << "]\n";
+  }
+  return out.str();
+}
+
+void WriteLegYaml(const std::string& path, const LegModel& leg, bool overwrite,
+                  const std::string& comment) {
+  WriteFileAtomically(path, LegToYaml(leg, comment), overwrite);
+}
+
+}  // namespace vic::io

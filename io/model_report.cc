@@ -1,0 +1,140 @@
+#include "vic/io/model_report.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "vic/leg_dynamics.h"
+
+namespace vic::io {
+namespace {
+
+nlohmann::json ToJson(const Matrix3d& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int i = 0; i < 3; ++i) rows.push_back({m(i, 0), m(i, 1), m(i, 2)});
+  return rows;
+}
+
+nlohmann::json ToJson(const Vector3d& v) { return {v[0], v[1], v[2]}; }
+
+std::string Num(double v) {
+  char buffer[32];
+  // + 0.0 prints a negative zero as 0.
+  std::snprintf(buffer, sizeof buffer, "%12.5g", v + 0.0);
+  return buffer;
+}
+
+std::string Short(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", v);
+  return buffer;
+}
+
+// One block: the name and unit on the first row, then 3 rows of values
+// (a vector is printed as a column, beside the matrix rows' layout).
+void Block(std::ostream& out, const std::string& name, const std::string& meaning,
+           const std::string& unit, const Matrix3d& m) {
+  for (int i = 0; i < 3; ++i) {
+    char label[48];
+    std::snprintf(label, sizeof label, "  %-5s", i == 0 ? name.c_str() : "");
+    out << label << (i == 0 ? "[" : " ") << Num(m(i, 0)) << Num(m(i, 1)) << Num(m(i, 2))
+        << (i == 2 ? " ]" : "  ");
+    if (i == 0) out << "  " << meaning;
+    if (i == 1) out << "  " << unit;
+    out << "\n";
+  }
+}
+
+void Block(std::ostream& out, const std::string& name, const std::string& meaning,
+           const std::string& unit, const Vector3d& v) {
+  char label[48];
+  std::snprintf(label, sizeof label, "  %-5s", name.c_str());
+  out << label << "[" << Num(v[0]) << Num(v[1]) << Num(v[2]) << " ]  " << meaning << ", " << unit
+      << "\n";
+}
+
+}  // namespace
+
+bool ComputeModelReport(const LegModel& leg, const Vector3d& theta, const Vector3d& thetad,
+                        ModelReport* out, std::string* error) {
+  auto fail = [&](const std::string& m) {
+    if (error) *error = m;
+    return false;
+  };
+  if (!theta.allFinite() || !thetad.allFinite()) return fail("theta and thetadot must be finite");
+  out->theta_rad = theta;
+  out->thetad_rad_per_s = thetad;
+  // Everything from the simulator's own dynamics evaluation, so that the
+  // report shows the numbers a simulation step works with.
+  DynamicsTerms<double> terms;
+  EvaluateDynamics(leg, theta, thetad, &terms);
+  out->J = terms.J;
+  // SPEC 1: det J = -u_z l2 l3 sin theta3; the same relative threshold as
+  // the inverse kinematics, so that `vic model` and the simulator agree on
+  // what is singular.
+  const double l2 = leg.length_m[1], l3 = leg.length_m[2];
+  const double det = out->J.determinant();
+  if (!(std::abs(det) >= kSingularDetRelTol * l2 * l3 * (l2 + l3))) {
+    const double s3 = std::sin(theta[2]);
+    const double u_z = -l2 * std::cos(theta[1]) - l3 * std::cos(theta[1] + theta[2]);
+    std::string reason = std::abs(s3) < std::abs(u_z) / (l2 + l3)
+                             ? "the knee is straight or folded (sin theta3 = " + Short(s3) + ")"
+                             : "the foot is level with the hip roll axis (u_z = " + Short(u_z) +
+                                   " m in the link-1 frame)";
+    return fail("the pose theta = (" + Short(theta[0]) + ", " + Short(theta[1]) + ", " +
+                Short(theta[2]) + ") rad is singular: det J = " + Short(det) + " m^3, " + reason +
+                "; the operational-space terms M_e, C_e, G_e do not exist there (SPEC 1-2)");
+  }
+  out->M = terms.M;
+  out->Cqd = terms.coriolis;
+  out->G = terms.gravity;
+  out->foot = terms.foot_H;
+  out->C = CoriolisMatrix(leg, theta, thetad);
+  out->Jdot = FootJacobianDot(leg, theta, thetad);
+  OperationalSpaceTerms op;
+  std::string why;
+  if (!OperationalSpace(leg, theta, thetad, &op, &why)) return fail(why);
+  out->Me = op.Me;
+  out->Ce = op.Ce;
+  out->Ge = op.Ge;
+  return true;
+}
+
+nlohmann::json ModelReportJson(const ModelReport& r) {
+  return nlohmann::json{{"M", ToJson(r.M)},       {"C", ToJson(r.C)},       {"Cqd", ToJson(r.Cqd)},
+                        {"G", ToJson(r.G)},       {"foot", ToJson(r.foot)}, {"J", ToJson(r.J)},
+                        {"Jdot", ToJson(r.Jdot)}, {"Me", ToJson(r.Me)},     {"Ce", ToJson(r.Ce)},
+                        {"Ge", ToJson(r.Ge)}};
+}
+
+std::string FormatModelReport(const LegModel& leg, const ModelReport& r) {
+  std::ostringstream out;
+  out << "leg: " << leg.name << "  (l = " << Short(leg.length_m[0]) << ", "
+      << Short(leg.length_m[1]) << ", " << Short(leg.length_m[2]) << " m)\n"
+      << "theta    = (" << Short(r.theta_rad[0]) << ", " << Short(r.theta_rad[1]) << ", "
+      << Short(r.theta_rad[2]) << ") rad\n"
+      << "thetadot = (" << Short(r.thetad_rad_per_s[0]) << ", " << Short(r.thetad_rad_per_s[1])
+      << ", " << Short(r.thetad_rad_per_s[2]) << ") rad/s\n\n"
+      << "Joint space: M thetadd + C thetad + G = tau + J^T f_ext\n";
+  Block(out, "M", "joint-space inertia", "kg m^2", r.M);
+  Block(out, "C", "Coriolis matrix (Christoffel)", "kg m^2/s", r.C);
+  Block(out, "Cqd", "C thetad", "N m", r.Cqd);
+  Block(out, "G", "gravity torque", "N m", r.G);
+  out << "\nKinematics (hip frame H: x forward, y left, z up)\n";
+  Block(out, "foot", "foot position q_e", "m", r.foot);
+  Block(out, "J", "foot Jacobian d q_e/d theta", "m/rad", r.J);
+  Block(out, "Jdot", "dJ/dt", "m/(rad s)", r.Jdot);
+  out << "\nOperational space: M_e qdd_e + C_e qd_e + G_e = tau_e + tau_out\n";
+  Block(out, "Me", "J^-T M J^-1", "kg", r.Me);
+  Block(out, "Ce", "J^-T (C - M J^-1 Jdot) J^-1", "kg/s", r.Ce);
+  Block(out, "Ge", "J^-T G", "N", r.Ge);
+  const Vector3d lambda = Eigen::SelfAdjointEigenSolver<Matrix3d>(r.Me).eigenvalues();
+  out << "\n  eigenvalues of M_e: " << Short(lambda[0]) << ", " << Short(lambda[1]) << ", "
+      << Short(lambda[2]) << " kg (a target inertia H(t) must lie between the extremes along "
+      << "the gait, SPEC 8 Assumption 3)\n";
+  return out.str();
+}
+
+}  // namespace vic::io

@@ -1,0 +1,46 @@
+#pragma once
+// What `vic model` reports about a leg at one state (theta, thetad): the
+// joint-space and operational-space terms of SPEC 1-2, as an aligned text
+// table and as JSON. The JSON object has exactly the keys
+//
+//   M, C, Cqd, G, foot, J, Jdot, Me, Ce, Ge
+//
+// (matrices as lists of rows, vectors as lists; SI units as below).
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "vic/leg_model.h"
+#include "vic/types.h"
+
+namespace vic::io {
+
+struct ModelReport {
+  Vector3d theta_rad = Vector3d::Zero();
+  Vector3d thetad_rad_per_s = Vector3d::Zero();
+  Matrix3d M;     ///< joint-space inertia, kg m^2
+  Matrix3d C;     ///< Coriolis matrix (Christoffel symbols), kg m^2/s
+  Vector3d Cqd;   ///< C(theta, thetad) thetad, N m
+  Vector3d G;     ///< gravity torque, N m
+  Vector3d foot;  ///< foot position q_e, m, hip frame H
+  Matrix3d J;     ///< foot Jacobian, m/rad
+  Matrix3d Jdot;  ///< its time derivative, m/(rad s)
+  Matrix3d Me;    ///< operational-space inertia J^-T M J^-1, kg
+  Matrix3d Ce;    ///< J^-T (C - M J^-1 Jdot) J^-1, kg/s
+  Vector3d Ge;    ///< J^-T G, N
+};
+
+/// Evaluates the report. Returns false at a singular pose (|det J| below
+/// kSingularDetRelTol l2 l3 (l2 + l3): knee straight or folded, or the foot
+/// level with the hip roll axis) with the pose, det J and the reason in
+/// `error` (when not null); `out` is then unspecified.
+bool ComputeModelReport(const LegModel& leg, const Vector3d& theta_rad,
+                        const Vector3d& thetad_rad_per_s, ModelReport* out, std::string* error);
+
+/// The JSON object with exactly the ten keys above.
+nlohmann::json ModelReportJson(const ModelReport& report);
+
+/// A readable aligned table, with the leg's name, the state and units.
+std::string FormatModelReport(const LegModel& leg, const ModelReport& report);
+
+}  // namespace vic::io
