@@ -1,6 +1,12 @@
 add_library(vic_io
   atomic_file.cc
   plot.cc
+  yaml_util.cc
+  leg_yaml.cc
+  scenario_yaml.cc
+  timeseries_csv.cc
+  simulation_plots.cc
+  model_report.cc
 )
 target_include_directories(vic_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vic_io
