@@ -1,0 +1,147 @@
+// `vic simulate`: run one closed-loop simulation and write its time series
+// (CSV) and the paper's figures (PNG).
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "vic/io/atomic_file.h"
+#include "vic/io/input_error.h"
+#include "vic/io/scenario_yaml.h"
+#include "vic/io/simulation_plots.h"
+#include "vic/io/timeseries_csv.h"
+#include "vic/sim/simulator.h"
+
+namespace vic::cli {
+namespace {
+
+struct SimulateArgs {
+  std::string scenario_file;  // empty: a built-in paper scenario
+  std::string paper = "free";
+  std::string out;  // empty: derived from the scenario
+  bool force = false;
+  bool no_plots = false;
+  std::optional<double> duration_s, dt_s, record_interval_s;
+};
+
+std::string Fmt(const char* format, double v) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, format, v);
+  return buffer;
+}
+
+sim::Scenario BuildScenario(const SimulateArgs& a) {
+  sim::Scenario s;
+  if (a.scenario_file.empty()) {
+    s = sim::PaperScenario(a.paper == "stance-force");
+  } else {
+    s = io::LoadScenarioYaml(a.scenario_file);
+  }
+  // Command-line overrides, checked like the file's own fields.
+  if (a.duration_s) s.integration.duration_s = *a.duration_s;
+  if (a.dt_s) s.integration.dt_s = *a.dt_s;
+  if (a.record_interval_s) s.integration.record_interval_s = *a.record_interval_s;
+  std::string why;
+  if (!s.IsValid(&why)) throw io::InputError(a.scenario_file, "", why);
+  return s;
+}
+
+void PrintSummary(const sim::Scenario& s, const sim::SimulationResult& r,
+                  const std::vector<std::string>& written) {
+  const sim::Metrics& m = r.metrics;
+  const double t_end = r.samples.empty() ? 0.0 : r.samples.back().t_s;
+  std::cout << "scenario: " << s.name << "\n"
+            << "simulated " << Fmt("%.4g", t_end) << " s of "
+            << Fmt("%.4g", s.integration.duration_s) << " s in " << m.steps << " steps (dt "
+            << Fmt("%.3g", s.integration.dt_s) << " s, "
+            << (s.controller.rate_Hz > 0.0
+                    ? "control at " + Fmt("%.4g", s.controller.rate_Hz) + " Hz"
+                    : std::string("continuous control"))
+            << ")\n"
+            << "  foot tracking error  rms " << Fmt("%.4g", 1e3 * m.rms_error_m) << " mm, max "
+            << Fmt("%.4g", 1e3 * m.max_error_m) << " mm\n"
+            << "  force estimate error rms " << Fmt("%.4g", m.rms_force_error_N)
+            << " N; peak contact force " << Fmt("%.4g", m.peak_contact_force_N) << " N\n"
+            << "  joint torque         max " << Fmt("%.4g", m.max_torque_Nm) << " N m, rms "
+            << Fmt("%.4g", m.rms_torque_Nm) << " N m\n";
+  for (const std::string& f : written) std::cout << "wrote " << f << "\n";
+}
+
+void RunSimulate(const SimulateArgs& a) {
+  if (!a.scenario_file.empty() && a.paper != "free") {
+    throw io::InputError("", "--paper",
+                         "selects a built-in scenario; it cannot be combined with "
+                         "a scenario file");
+  }
+  const sim::Scenario scenario = BuildScenario(a);
+  std::string prefix = a.out;
+  if (prefix.empty()) {
+    prefix = a.scenario_file.empty()
+                 ? (a.paper == "stance-force" ? "paper_stance_force" : "paper_free")
+                 : std::filesystem::path(a.scenario_file).stem().string();
+  }
+  const std::string csv = prefix + ".csv";
+  std::vector<std::string> outputs = {csv};
+  if (!a.no_plots) {
+    for (const std::string& p : io::SimulationPlotPaths(prefix)) outputs.push_back(p);
+  }
+  // Before the run: a clash is reported at once, not after a long simulation.
+  for (const std::string& p : outputs) io::CheckWritable(p, a.force);
+
+  sim::SimulationResult result;
+  try {
+    result = sim::Simulate(scenario);
+  } catch (const std::invalid_argument& e) {
+    throw io::InputError(a.scenario_file, "", e.what());
+  }
+  io::WriteTimeSeriesCsv(csv, scenario.name, result, a.force);
+  if (!a.no_plots) io::WriteSimulationPlots(prefix, scenario.name, result, a.force);
+  PrintSummary(scenario, result, outputs);
+  if (!result.ok) {
+    std::cerr << "vic: error: the simulation diverged at t = " << Fmt("%.6g", result.failure_time_s)
+              << " s: " << result.failure << "\n"
+              << "vic: the files above hold the run up to that time\n";
+    ExitCode() = kBadInput;
+    return;
+  }
+  ExitCode() = kOk;
+}
+
+}  // namespace
+
+void RegisterSimulateCommand(CLI::App& app) {
+  auto args = std::make_shared<SimulateArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "simulate",
+      "Run one closed-loop simulation (SPEC 2-6) and write PREFIX.csv (the time series) and "
+      "PREFIX_position.png, PREFIX_error.png, PREFIX_torque.png, PREFIX_force.png, "
+      "PREFIX_lyapunov.png. Prints a summary. Exit codes: 0 success; 2 bad input, an output "
+      "that exists without --force, or a run that diverged (its files are still written, up to "
+      "the divergence, and stderr says when and why).");
+  cmd->add_option("scenario", args->scenario_file,
+                  "scenario YAML file (default: the paper's built-in scenario chosen by --paper)");
+  cmd->add_option("--paper", args->paper,
+                  "built-in paper scenario when no file is given: free (Figs. 4-7) or "
+                  "stance-force (0.3 N in stance, Figs. 8-11)")
+      ->check(CLI::IsMember({"free", "stance-force"}))
+      ->capture_default_str();
+  cmd->add_option("--out", args->out,
+                  "output prefix (default: the scenario file's name without .yaml, in the "
+                  "current directory; paper_free or paper_stance_force for a built-in one)");
+  cmd->add_flag("--force", args->force, "overwrite existing output files");
+  cmd->add_flag("--no-plots", args->no_plots, "write the CSV only");
+  cmd->add_option("--duration", args->duration_s,
+                  "simulated time in s (default: the scenario's integration.duration_s, 1 s)");
+  cmd->add_option("--dt", args->dt_s,
+                  "integration step in s (default: the scenario's integration.dt_s, 1e-4 s)");
+  cmd->add_option("--record-interval", args->record_interval_s,
+                  "spacing of recorded samples in s, 0 = every step (default: the scenario's "
+                  "integration.record_interval_s, 0)");
+  cmd->callback([args] { RunSimulate(*args); });
+}
+
+}  // namespace vic::cli
