@@ -1,0 +1,347 @@
+// Tests of the `vic` command line, run as the built binary: `vic model` and
+// `vic simulate` give what the library computes, write the files they
+// promise, and answer every kind of bad input with a message on stderr that
+// names the file and the field, and exit code 2, leaving no file behind and
+// overwriting nothing without --force.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "vic/io/leg_yaml.h"
+#include "vic/io/model_report.h"
+#include "vic/io/scenario_yaml.h"
+#include "vic/io/simulation_plots.h"
+#include "vic/leg_model.h"
+#include "vic/sim/simulator.h"
+
+namespace vic {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kVic = std::string(VIC_BINARY_DIR) + "/vic";
+const std::string kData = std::string(VIC_SOURCE_DIR) + "/data/";
+
+class TempDir {
+ public:
+  explicit TempDir(const std::string& name)
+      : path_(fs::temp_directory_path() /
+              ("vic_cli_test_" + std::to_string(::getpid()) + "_" + name)) {
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  std::string operator/(const std::string& file) const { return (path_ / file).string(); }
+  std::string str() const { return path_.string(); }
+  std::vector<std::string> Files() const {
+    std::vector<std::string> out;
+    for (const auto& e : fs::directory_iterator(path_)) out.push_back(e.path().filename().string());
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+ private:
+  fs::path path_;
+};
+
+void WriteText(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+// Runs `vic <args>` through the shell (from `cwd` when given); captures
+// stdout, stderr and the exit code.
+Result Vic(const std::string& args, const std::string& cwd = "") {
+  static int counter = 0;
+  const std::string err_path =
+      (fs::temp_directory_path() /
+       ("vic_cli_test_stderr_" + std::to_string(::getpid()) + "_" + std::to_string(counter++)))
+          .string();
+  std::string command = kVic + " " + args + " 2>" + err_path;
+  if (!cwd.empty()) command = "cd " + cwd + " && " + command;
+  Result r;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) return r;
+  char buffer[4096];
+  std::size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
+  const int status = ::pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.err = ReadText(err_path);
+  fs::remove(err_path);
+  return r;
+}
+
+void ExpectFailure(const Result& r, const std::vector<std::string>& words,
+                   const std::string& what) {
+  EXPECT_EQ(r.code, 2) << what << "\nstdout: " << r.out << "\nstderr: " << r.err;
+  for (const std::string& w : words) {
+    EXPECT_NE(r.err.find(w), std::string::npos)
+        << what << ": stderr \"" << r.err << "\" lacks \"" << w << "\"";
+  }
+}
+
+// A short run of the paper's leg and gait: 0.1 s at 0.5 ms steps.
+std::string ShortScenario(const std::string& extra = "") {
+  return "name: short run\nleg: " + kData + "paper_leg.yaml\ngait: " + kData +
+         "paper_gait.yaml\nintegration: {duration_s: 0.1, dt_s: 5.0e-4}\n" + extra;
+}
+
+int CountDataRows(const std::string& csv_text) {
+  std::istringstream in(csv_text);
+  int rows = -1;  // the header
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line[0] != '#') ++rows;
+  }
+  return rows;
+}
+
+// ------------------------------------------------------------- vic model
+
+TEST(CliModel, JsonHasExactlyTheKeysAndTheLibraryValues) {
+  const Result r = Vic("model --theta=0.1,-0.6,1.2 --thetadot=0.3,-0.2,0.5 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  std::vector<std::string> keys;
+  for (const auto& item : j.items()) keys.push_back(item.key());
+  std::sort(keys.begin(), keys.end());
+  EXPECT_EQ(keys, (std::vector<std::string>{"C", "Ce", "Cqd", "G", "Ge", "J", "Jdot", "M", "Me",
+                                            "foot"}));
+  io::ModelReport lib;
+  std::string why;
+  ASSERT_TRUE(io::ComputeModelReport(PaperLeg(), Vector3d(0.1, -0.6, 1.2), Vector3d(0.3, -0.2, 0.5),
+                                     &lib, &why));
+  // JSON prints every double with the digits that read back exactly.
+  EXPECT_EQ(j, io::ModelReportJson(lib));
+  EXPECT_EQ(j["M"].size(), 3u);
+  EXPECT_EQ(j["M"][0].size(), 3u);
+  EXPECT_EQ(j["foot"].size(), 3u);
+}
+
+TEST(CliModel, LegFileAndDefaultThetadot) {
+  const Result r = Vic("model --leg " + kData + "go1_leg.yaml --theta=0,-0.8,1.5 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  io::ModelReport lib;
+  std::string why;
+  ASSERT_TRUE(io::ComputeModelReport(io::LoadLegYaml(kData + "go1_leg.yaml"),
+                                     Vector3d(0, -0.8, 1.5), Vector3d::Zero(), &lib, &why));
+  EXPECT_EQ(nlohmann::json::parse(r.out), io::ModelReportJson(lib));
+}
+
+TEST(CliModel, TableIsTheDefault) {
+  const Result r = Vic("model --theta 0,-0.6,1.2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* word : {"paper Table 1 leg", "M_e", "kg m^2", "Jdot"}) {
+    EXPECT_NE(r.out.find(word), std::string::npos) << word << "\n" << r.out;
+  }
+}
+
+TEST(CliModel, SingularPoseIsAnErrorWithExitTwo) {
+  ExpectFailure(Vic("model --theta=0,0.4,0"), {"--theta", "singular", "knee"}, "straight knee");
+}
+
+TEST(CliModel, BadCommandLineValues) {
+  ExpectFailure(Vic("model"), {"--theta"}, "theta missing");
+  ExpectFailure(Vic("model --theta=1,2"), {"--theta", "expected 3 comma-separated numbers in rad"},
+                "two angles");
+  ExpectFailure(Vic("model --theta=1,2,x"), {"--theta", "got '1,2,x'"}, "text angle");
+  ExpectFailure(Vic("model --theta=0,-0.6,1.2 --thetadot=1,2,3,4"), {"--thetadot", "rad/s"},
+                "four rates");
+}
+
+TEST(CliModel, BadLegFilesNameFileAndField) {
+  TempDir dir("model_legs");
+  const std::string good = ReadText(kData + "paper_leg.yaml");
+  struct Case {
+    std::string name, text;
+    std::vector<std::string> words;
+  };
+  auto edit = [&](const std::string& from, const std::string& to) {
+    std::string t = good;
+    const std::size_t at = t.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) t.replace(at, from.size(), to);
+    return t;
+  };
+  const std::vector<Case> cases = {
+      {"malformed.yaml", edit("mass_kg: 0.4}", "mass_kg: [0.4}"), {"malformed YAML", "line"}},
+      {"missing.yaml",
+       edit("{length_m: 0.32, mass_kg: 0.4}   # along -z\n  calf",
+            "{length_m: 0.32}   # along -z\n  calf"),
+       {"links.thigh.mass_kg", "missing field"}},
+      {"negative.yaml",
+       edit("calf:  {length_m: 0.32, mass_kg: 0.4}", "calf:  {length_m: 0.32, mass_kg: -0.4}"),
+       {"links.calf.mass_kg", "expected a number > 0 in kg", "got '-0.4'"}},
+      {"typo.yaml",
+       edit("hip:   {length_m", "hip:   {lenght_m"),
+       {"links.hip.lenght_m", "did you mean 'length_m'?"}},
+  };
+  for (const Case& c : cases) {
+    const std::string path = dir / c.name;
+    WriteText(path, c.text);
+    std::vector<std::string> words = c.words;
+    words.push_back(path);
+    ExpectFailure(Vic("model --leg " + path + " --theta=0,-0.6,1.2"), words, c.name);
+  }
+  ExpectFailure(Vic("model --leg " + (dir / "absent.yaml") + " --theta=0,-0.6,1.2"),
+                {dir / "absent.yaml", "no such file"}, "absent file");
+}
+
+TEST(CliModel, HelpDocumentsDefaults) {
+  const Result r = Vic("model --help");
+  EXPECT_EQ(r.code, 0);
+  for (const char* word : {"--theta", "--thetadot", "--leg", "--json", "paper", "0,0,0"}) {
+    EXPECT_NE(r.out.find(word), std::string::npos) << word << "\n" << r.out;
+  }
+}
+
+// ---------------------------------------------------------- vic simulate
+
+TEST(CliSimulate, WritesCsvAndFivePlotsAndASummary) {
+  TempDir dir("simulate");
+  const std::string scenario = dir / "short.yaml";
+  WriteText(scenario, ShortScenario());
+  const std::string prefix = dir / "out";
+  const Result r = Vic("simulate " + scenario + " --out " + prefix);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("short run"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("rms"), std::string::npos) << r.out;
+  std::vector<std::string> expected = {"out.csv",          "out_error.png",    "out_force.png",
+                                       "out_lyapunov.png", "out_position.png", "out_torque.png",
+                                       "short.yaml"};
+  EXPECT_EQ(dir.Files(), expected);
+  for (const std::string& png : io::SimulationPlotPaths(prefix)) {
+    EXPECT_EQ(ReadText(png).compare(0, 4, "\x89PNG"), 0) << png;
+  }
+  // One CSV row per sample the library records for the same scenario.
+  const sim::SimulationResult lib = sim::Simulate(io::LoadScenarioYaml(scenario));
+  EXPECT_EQ(CountDataRows(ReadText(prefix + ".csv")), static_cast<int>(lib.samples.size()));
+  EXPECT_GT(lib.samples.size(), 100u);
+}
+
+TEST(CliSimulate, ExistingOutputsAreNotOverwrittenWithoutForce) {
+  TempDir dir("no_overwrite");
+  const std::string scenario = dir / "short.yaml";
+  WriteText(scenario, ShortScenario());
+  const std::string prefix = dir / "run";
+  WriteText(prefix + "_force.png", "keep me");
+  const Result refused = Vic("simulate " + scenario + " --out " + prefix);
+  ExpectFailure(refused, {prefix + "_force.png", "exists", "--force"}, "existing figure");
+  // Checked before the run: nothing else was written either.
+  EXPECT_EQ(dir.Files(), (std::vector<std::string>{"run_force.png", "short.yaml"}));
+  EXPECT_EQ(ReadText(prefix + "_force.png"), "keep me");
+  const Result forced = Vic("simulate " + scenario + " --out " + prefix + " --force");
+  EXPECT_EQ(forced.code, 0) << forced.err;
+  EXPECT_NE(ReadText(prefix + "_force.png"), "keep me");
+}
+
+TEST(CliSimulate, NoPlotsAndOverridesAndDefaultPrefix) {
+  TempDir dir("overrides");
+  WriteText(dir / "short.yaml", ShortScenario());
+  // Default prefix: the scenario's stem, in the current directory.
+  const Result r = Vic("simulate short.yaml --no-plots --duration 0.02 --dt 1e-3", dir.str());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(dir.Files(), (std::vector<std::string>{"short.csv", "short.yaml"}));
+  sim::Scenario s = io::LoadScenarioYaml(dir / "short.yaml");
+  s.integration.duration_s = 0.02;
+  s.integration.dt_s = 1e-3;
+  EXPECT_EQ(CountDataRows(ReadText(dir / "short.csv")),
+            static_cast<int>(sim::Simulate(s).samples.size()));
+  ExpectFailure(Vic("simulate short.yaml --no-plots --force --dt -1", dir.str()),
+                {"integration.dt_s"}, "negative dt override");
+}
+
+TEST(CliSimulate, BadScenarioFilesNameFileAndFieldAndWriteNothing) {
+  TempDir dir("bad_scenarios");
+  struct Case {
+    std::string name, text;
+    std::vector<std::string> words;
+  };
+  const std::vector<Case> cases = {
+      {"malformed.yaml",
+       ShortScenario("environment: {kind: [free}\n"),
+       {"malformed YAML", "line 5"}},
+      {"missing.yaml", "leg: " + kData + "paper_leg.yaml\n", {"gait", "missing field"}},
+      {"mass.yaml",
+       "leg: {links: {hip: {length_m: 0.15, mass_kg: 1}, thigh: {length_m: 0.32, mass_kg: 0}, "
+       "calf: {length_m: 0.32, mass_kg: 0.4}}}\ngait: " +
+           kData + "paper_gait.yaml\n",
+       {"leg.links.thigh.mass_kg", "expected a number > 0 in kg", "got '0'"}},
+      {"kind.yaml",
+       ShortScenario("environment: {kind: grund}\n"),
+       {"environment.kind", "expected one of free, stance-force, ground, got 'grund'"}},
+      {"unreachable.yaml",
+       "leg: " + kData +
+           "paper_leg.yaml\ngait: {period_s: 1, swing_s: 0.25, x_start_m: -0.1, "
+           "x_end_m: 0.1, z_stance_m: -0.9, height_m: 0.15, y_m: -0.15}\n",
+       {"gait", "unreachable"}},
+  };
+  for (const Case& c : cases) {
+    const std::string path = dir / c.name;
+    WriteText(path, c.text);
+    std::vector<std::string> words = c.words;
+    words.push_back(path);
+    ExpectFailure(Vic("simulate " + path + " --out " + (dir / "out")), words, c.name);
+  }
+  std::vector<std::string> left = dir.Files();
+  EXPECT_TRUE(std::none_of(left.begin(), left.end(), [](const std::string& f) {
+    return f.rfind("out", 0) == 0;
+  })) << "a failed run wrote output";
+}
+
+TEST(CliSimulate, DivergedRunWritesWhatItHasAndExitsTwo) {
+  TempDir dir("diverge");
+  // Control at 50 Hz with zero-order hold, against the Table 1 schedule's
+  // 126 rad/s impedance (K/H = 16000 s^-2): the sampled loop is unstable.
+  WriteText(dir / "unstable.yaml", "leg: " + kData + "paper_leg.yaml\ngait: " + kData +
+                                       "paper_gait.yaml\ncontroller: {rate_Hz: 50}\n"
+                                       "integration: {duration_s: 2.0, dt_s: 1.0e-3}\n");
+  const Result r = Vic("simulate " + (dir / "unstable.yaml") + " --out " + (dir / "u"));
+  ExpectFailure(r, {"diverged", "t = "}, "unstable run");
+  const std::string csv = ReadText(dir / "u.csv");
+  EXPECT_NE(csv.find("# RUN STOPPED EARLY"), std::string::npos);
+  EXPECT_GT(CountDataRows(csv), 0);
+  EXPECT_TRUE(fs::exists(dir / "u_position.png"));
+}
+
+TEST(CliSimulate, DefaultIsThePaperFreeScenario) {
+  TempDir dir("default");
+  const Result r = Vic("simulate --no-plots --duration 0.01", dir.str());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(dir.Files(), std::vector<std::string>{"paper_free.csv"});
+  EXPECT_NE(ReadText(dir / "paper_free.csv").find(sim::PaperScenario(false).name),
+            std::string::npos);
+}
+
+TEST(CliSimulate, HelpDocumentsOutputsDefaultsAndExitCodes) {
+  const Result r = Vic("simulate --help");
+  EXPECT_EQ(r.code, 0);
+  for (const char* word : {"--out", "--force", "--no-plots", "--duration", "--dt", "PREFIX.csv",
+                           "_lyapunov.png", "Exit codes", "1e-4"}) {
+    EXPECT_NE(r.out.find(word), std::string::npos) << word << "\n" << r.out;
+  }
+}
+
+}  // namespace
+}  // namespace vic
