@@ -12,8 +12,10 @@ using vic::sim::Scenario;
 using vic::sim::State;
 using vic::sim::StageOutputs;
 
-// One RK4 step from mid-swing: k1 plus the three further stage evaluations,
-// each of which evaluates plant and controller (continuous control).
+// One RK4 step from mid-swing as the simulation loop takes it: k1 plus the
+// three further stage evaluations, each of which evaluates plant and
+// controller (continuous control); k1's time inputs come from the previous
+// step's last stage, as in the loop between phase switches.
 void StepBenchmark(benchmark::State& state, bool share) {
   Scenario s = vic::sim::PaperScenario(true);
   s.controller.share_plant_model = share;
@@ -22,11 +24,13 @@ void StepBenchmark(benchmark::State& state, bool share) {
   const double t = 0.1, h = 1e-4;
   State<double> k1, next;
   StageOutputs<double> out;
+  vic::sim::StageInputs<double> start = loop.InputsAt(t, t + 0.5 * h), end;
   for (auto _ : state) {
     benchmark::DoNotOptimize(x);
-    loop.Derivative(t, t + 0.5 * h, x, &k1, &out);
-    loop.Step(t, h, x, k1, &next);
+    loop.Derivative(start, x, &k1, &out);
+    loop.Step(t, h, x, k1, &next, &end);
     benchmark::DoNotOptimize(next);
+    benchmark::DoNotOptimize(end);
   }
 }
 

@@ -216,7 +216,10 @@ class ClosedLoop {
 
   /// One classical RK4 step of length h from (t, x); k1 is the stage already
   /// evaluated at (t, x) (its outputs are the step's start sample).
-  void Step(double t, double h, const State<T>& x, const State<T>& k1, State<T>* x_next) const {
+  /// `end_inputs`, when not null, receives the inputs of the last stage,
+  /// which the next step's k1 reuses while it stays in the same phase.
+  void Step(double t, double h, const State<T>& x, const State<T>& k1, State<T>* x_next,
+            StageInputs<T>* end_inputs = nullptr) const {
     const double t_phase = t + 0.5 * h;
     State<T> k2, k3, k4, tmp;
     StageOutputs<T> scratch;
@@ -231,7 +234,10 @@ class ClosedLoop {
     axpy(x, 0.5 * h, k2, &tmp);
     Derivative(mid, tmp, &k3, &scratch);
     axpy(x, h, k3, &tmp);
-    Derivative(InputsAt(t + h, t_phase), tmp, &k4, &scratch);
+    StageInputs<T> end_local;
+    StageInputs<T>& end = end_inputs ? *end_inputs : end_local;
+    end = InputsAt(t + h, t_phase);
+    Derivative(end, tmp, &k4, &scratch);
     const double w = h / 6.0;
     x_next->theta = x.theta + w * (k1.theta + 2.0 * (k2.theta + k3.theta) + k4.theta);
     x_next->thetad = x.thetad + w * (k1.thetad + 2.0 * (k2.thetad + k3.thetad) + k4.thetad);
@@ -269,6 +275,13 @@ class ClosedLoop {
     }
     const GaitSample desired = gait_.Evaluate(t);
     held_tau_ = Saturate(ImpedanceControlTorque(model, desired, GainsAt(t), held_force_hat_));
+  }
+
+  /// True when two times fall in the same gait phase of the same cycle, so
+  /// that the desired motion at a time has one formula for both.
+  bool SamePhase(double a, double b) const {
+    const double period = s_.gait.period_s;
+    return std::floor(a / period) == std::floor(b / period) && gait_.InSwing(a) == gait_.InSwing(b);
   }
 
   /// Redraws the measurement noise (held until the next draw).
@@ -364,6 +377,10 @@ RunFailure RunClosedLoop(const Scenario& s, const ImpedanceScheduleT<T>& schedul
   double next_switch = gait.NextPhaseSwitch(0.0);
   State<T> k1, x_next;
   StageOutputs<T> out;
+  // The last stage's inputs of a step are the next step's first, unless a
+  // phase switch lies between (then its formula differs).
+  StageInputs<T> inputs;
+  bool inputs_valid = false;
   for (;;) {
     if (t >= t_end - time_tol) break;
     while (next_switch <= t + time_tol) next_switch = gait.NextPhaseSwitch(next_switch);
@@ -379,7 +396,13 @@ RunFailure RunClosedLoop(const Scenario& s, const ImpedanceScheduleT<T>& schedul
     double h = std::min(dt, t_end - t);
     h = std::min(h, next_switch - t);
     if (!continuous) h = std::min(h, next_tick - t);
-    loop.Derivative(t, t + 0.5 * h, x, &k1, &out);
+    const double t_phase = t + 0.5 * h;
+    if (inputs_valid && inputs.t == t && loop.SamePhase(inputs.t_phase, t_phase)) {
+      inputs.t_phase = t_phase;
+    } else {
+      inputs = loop.InputsAt(t, t_phase);
+    }
+    loop.Derivative(inputs, x, &k1, &out);
     if (std::abs(ToDouble(out.plant.terms.J.determinant())) < singular_det) {
       std::ostringstream m;
       m << "singular pose at t = " << t << " s: det J = " << ToDouble(out.plant.terms.J.determinant())
@@ -388,11 +411,10 @@ RunFailure RunClosedLoop(const Scenario& s, const ImpedanceScheduleT<T>& schedul
       break;
     }
     sink(t, x, out, h);
-    loop.Step(t, h, x, k1, &x_next);
+    loop.Step(t, h, x, k1, &x_next, &inputs);
     if (s.environment.kind == EnvironmentKind::kGround) {
       // Contact event: if the foot crosses the ground inside the step, end
       // the step at the crossing (cubic Hermite of the foot height).
-      const double t_phase = t + 0.5 * h;
       const double p0 = loop.Penetration(t_phase, out.plant.terms.foot_H);
       const Vector3d th1 = Vec3<T>(x_next.theta).unaryExpr([](const T& v) { return ToDouble(v); });
       const Vector3d thd1 = Vec3<T>(x_next.thetad).unaryExpr([](const T& v) { return ToDouble(v); });
@@ -413,7 +435,7 @@ RunFailure RunClosedLoop(const Scenario& s, const ImpedanceScheduleT<T>& schedul
         const double h_event = hi * h;
         if (h_event > min_event_step && h - h_event > min_event_step) {
           h = h_event;
-          loop.Step(t, h, x, k1, &x_next);
+          loop.Step(t, h, x, k1, &x_next, &inputs);
         }
       }
     }
