@@ -56,7 +56,7 @@ void RunModel(const ModelArgs& args) {
     throw io::InputError("", "--theta", why + " (leg '" + leg.name + "')");
   }
   if (args.json) {
-    std::cout << io::ModelReportJson(report).dump(2) << "\n";
+    std::cout << io::FormatModelReportJson(report);
   } else {
     std::cout << io::FormatModelReport(leg, report);
   }

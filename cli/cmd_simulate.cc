@@ -46,7 +46,11 @@ sim::Scenario BuildScenario(const SimulateArgs& a) {
   if (a.dt_s) s.integration.dt_s = *a.dt_s;
   if (a.record_interval_s) s.integration.record_interval_s = *a.record_interval_s;
   std::string why;
-  if (!s.IsValid(&why)) throw io::InputError(a.scenario_file, "", why);
+  if (!s.IsValid(&why)) {
+    const bool overridden = a.duration_s || a.dt_s || a.record_interval_s;
+    throw io::InputError(a.scenario_file, "",
+                         why + (overridden ? " (after --duration, --dt, --record-interval)" : ""));
+  }
   return s;
 }
 
@@ -102,8 +106,10 @@ void RunSimulate(const SimulateArgs& a) {
   if (!a.no_plots) io::WriteSimulationPlots(prefix, scenario.name, result, a.force);
   PrintSummary(scenario, result, outputs);
   if (!result.ok) {
-    std::cerr << "vic: error: the simulation diverged at t = " << Fmt("%.6g", result.failure_time_s)
-              << " s: " << result.failure << "\n"
+    // The simulator's message says when as a rule; add the time if not.
+    const bool has_time = result.failure.find("t = ") != std::string::npos;
+    std::cerr << "vic: error: the simulation failed: " << result.failure
+              << (has_time ? "" : " (at t = " + Fmt("%.6g", result.failure_time_s) + " s)") << "\n"
               << "vic: the files above hold the run up to that time\n";
     ExitCode() = kBadInput;
     return;

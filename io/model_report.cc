@@ -4,6 +4,8 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <iterator>
 #include <sstream>
 
 #include "vic/leg_dynamics.h"
@@ -107,6 +109,25 @@ nlohmann::json ModelReportJson(const ModelReport& r) {
                         {"G", ToJson(r.G)},       {"foot", ToJson(r.foot)}, {"J", ToJson(r.J)},
                         {"Jdot", ToJson(r.Jdot)}, {"Me", ToJson(r.Me)},     {"Ce", ToJson(r.Ce)},
                         {"Ge", ToJson(r.Ge)}};
+}
+
+std::string FormatModelReportJson(const ModelReport& r) {
+  const nlohmann::json j = ModelReportJson(r);
+  std::string out = "{\n";
+  const char* const order[] = {"M", "C", "Cqd", "G", "foot", "J", "Jdot", "Me", "Ce", "Ge"};
+  for (std::size_t k = 0; k < std::size(order); ++k) {
+    const nlohmann::json& v = j.at(order[k]);
+    out += "  \"" + std::string(order[k]) + "\": ";
+    if (v.at(0).is_array()) {
+      // Later rows under the first: past `  "key": [`.
+      const std::string pad(std::strlen(order[k]) + 7, ' ');
+      out += "[" + v[0].dump() + ",\n" + pad + v[1].dump() + ",\n" + pad + v[2].dump() + "]";
+    } else {
+      out += v.dump();
+    }
+    out += k + 1 < std::size(order) ? ",\n" : "\n";
+  }
+  return out + "}\n";
 }
 
 std::string FormatModelReport(const LegModel& leg, const ModelReport& r) {

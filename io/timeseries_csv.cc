@@ -13,7 +13,8 @@ constexpr int kCsvDigits = 10;
 
 void Put(std::ostream& out, double v) {
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.*g", kCsvDigits, v);
+  // + 0.0 writes a negative zero as 0.
+  std::snprintf(buffer, sizeof buffer, "%.*g", kCsvDigits, v + 0.0);
   out << ',' << buffer;
 }
 

@@ -98,6 +98,9 @@ std::string YamlNode::Describe() const {
   if (IsNull()) return "nothing";
   if (node_.IsSequence()) return "a list of " + std::to_string(node_.size());
   if (node_.IsMap()) return "a mapping";
+  // A number as written ("got -1"), anything else quoted ("got 'grund'").
+  double v = 0.0;
+  if (ScalarToDouble(node_, &v) && node_.Scalar().size() <= kMaxQuotedChars) return node_.Scalar();
   return Quoted(node_.Scalar());
 }
 

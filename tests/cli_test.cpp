@@ -192,7 +192,7 @@ TEST(CliModel, BadLegFilesNameFileAndField) {
        {"links.thigh.mass_kg", "missing field"}},
       {"negative.yaml",
        edit("calf:  {length_m: 0.32, mass_kg: 0.4}", "calf:  {length_m: 0.32, mass_kg: -0.4}"),
-       {"links.calf.mass_kg", "expected a number > 0 in kg", "got '-0.4'"}},
+       {"links.calf.mass_kg", "expected a number > 0 in kg", "got -0.4 ("}},
       {"typo.yaml",
        edit("hip:   {length_m", "hip:   {lenght_m"),
        {"links.hip.lenght_m", "did you mean 'length_m'?"}},
@@ -287,7 +287,7 @@ TEST(CliSimulate, BadScenarioFilesNameFileAndFieldAndWriteNothing) {
        "leg: {links: {hip: {length_m: 0.15, mass_kg: 1}, thigh: {length_m: 0.32, mass_kg: 0}, "
        "calf: {length_m: 0.32, mass_kg: 0.4}}}\ngait: " +
            kData + "paper_gait.yaml\n",
-       {"leg.links.thigh.mass_kg", "expected a number > 0 in kg", "got '0'"}},
+       {"leg.links.thigh.mass_kg", "expected a number > 0 in kg", "got 0 ("}},
       {"kind.yaml",
        ShortScenario("environment: {kind: grund}\n"),
        {"environment.kind", "expected one of free, stance-force, ground, got 'grund'"}},
@@ -318,7 +318,7 @@ TEST(CliSimulate, DivergedRunWritesWhatItHasAndExitsTwo) {
                                        "paper_gait.yaml\ncontroller: {rate_Hz: 50}\n"
                                        "integration: {duration_s: 2.0, dt_s: 1.0e-3}\n");
   const Result r = Vic("simulate " + (dir / "unstable.yaml") + " --out " + (dir / "u"));
-  ExpectFailure(r, {"diverged", "t = "}, "unstable run");
+  ExpectFailure(r, {"simulation failed", "t = ", "up to that time"}, "unstable run");
   const std::string csv = ReadText(dir / "u.csv");
   EXPECT_NE(csv.find("# RUN STOPPED EARLY"), std::string::npos);
   EXPECT_GT(CountDataRows(csv), 0);

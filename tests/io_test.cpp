@@ -265,10 +265,10 @@ TEST(LegYaml, MissingFieldNamesItsPath) {
 TEST(LegYaml, NonPositiveValuesAreRejectedWithUnits) {
   ExpectInputError(
       [] { LegFromText(Edit(kValidLeg, "mass_kg: 0.3", "mass_kg: -1"), "leg.yaml"); },
-      {"leg.yaml", "links.calf.mass_kg", "expected a number > 0 in kg", "got '-1'", "line 14"},
+      {"leg.yaml", "links.calf.mass_kg", "expected a number > 0 in kg", "got -1 (line 14"},
       "negative mass");
   ExpectInputError([] { LegFromText(Edit(kValidLeg, "mass_kg: 1.2", "mass_kg: 0"), "leg.yaml"); },
-                   {"links.hip.mass_kg", "> 0 in kg", "got '0'"}, "zero mass");
+                   {"links.hip.mass_kg", "> 0 in kg", "got 0 ("}, "zero mass");
   ExpectInputError(
       [] { LegFromText(Edit(kValidLeg, "length_m: 0.25", "length_m: -0.25"), "leg.yaml"); },
       {"links.thigh.length_m", "> 0 in m"}, "negative length");
@@ -329,7 +329,7 @@ TEST(LegYaml, WrongTypesSayWhatWasExpected) {
       },
       {"links.hip.inertia_kgm2", "6 numbers", "3x3"}, "inertia of 2 numbers");
   ExpectInputError([] { LegFromText("name: a\nlinks: 3\n", "l.yaml"); },
-                   {"l.yaml: links:", "expected a mapping", "got '3'"}, "links is a scalar");
+                   {"l.yaml: links:", "expected a mapping", "got 3 ("}, "links is a scalar");
 }
 
 TEST(LegYaml, InertiaMustBeSymmetricPositiveSemiDefinite) {
@@ -535,7 +535,7 @@ TEST(ScenarioYaml, BadInputsNameFileAndField) {
       {kScenarioHead + "environment:\n  kind: ground\n  ground:\n    - {stiffness_N_per_m: 1000, "
                        "height_m: -0.48}\n"
                        "    - {stiffness_N_per_m: -5, height_m: -0.48}\n",
-       {"environment.ground[1].stiffness_N_per_m", "> 0 in N/m", "got '-5'"}},
+       {"environment.ground[1].stiffness_N_per_m", "> 0 in N/m", "got -5 ("}},
       {kScenarioHead + "environment:\n  kind: ground\n  ground: []\n",
        {"environment.ground", "at least 1"}},
       {kScenarioHead + "environment: {kind: ground, stance_force_N: [0, 0, 1]}\n",
@@ -778,6 +778,23 @@ TEST(ModelReport, JsonHasExactlyTheKeysAndTheLibraryValues) {
                      j["Cqd"][2].get<double>());
   constexpr double kTwoRoutesRelTol = 1e-12;
   EXPECT_LT((Cqd - r.C * thetad).norm(), kTwoRoutesRelTol * M.norm() * thetad.squaredNorm());
+}
+
+TEST(ModelReport, JsonTextIsTheJsonObjectInDocumentedOrder) {
+  ModelReport r;
+  std::string why;
+  ASSERT_TRUE(
+      ComputeModelReport(PaperLeg(), Vector3d(0.2, -0.5, 1.1), Vector3d(1, -2, 3), &r, &why));
+  const std::string text = FormatModelReportJson(r);
+  EXPECT_EQ(nlohmann::json::parse(text), ModelReportJson(r));
+  std::size_t last = 0;
+  for (const char* key : {"\"M\"", "\"C\"", "\"Cqd\"", "\"G\"", "\"foot\"", "\"J\"", "\"Jdot\"",
+                          "\"Me\"", "\"Ce\"", "\"Ge\""}) {
+    const std::size_t at = text.find(key);
+    ASSERT_NE(at, std::string::npos) << key;
+    EXPECT_GE(at, last) << key << " out of order\n" << text;
+    last = at;
+  }
 }
 
 TEST(ModelReport, SingularPosesAreRefusedWithTheReason) {

@@ -40,6 +40,10 @@ bool ComputeModelReport(const LegModel& leg, const Vector3d& theta_rad,
 /// The JSON object with exactly the ten keys above.
 nlohmann::json ModelReportJson(const ModelReport& report);
 
+/// The JSON object as text, one key per line in the order above and each
+/// matrix row on one line: valid JSON that a person can read too.
+std::string FormatModelReportJson(const ModelReport& report);
+
 /// A readable aligned table, with the leg's name, the state and units.
 std::string FormatModelReport(const LegModel& leg, const ModelReport& report);
 
