@@ -1,16 +1,42 @@
 // Closed-loop simulator (sim/): the loop must reproduce the target impedance
 // of SPEC 5, the observer must converge at the rate L predicts (SPEC 6), and
 // every step boundary, limit and failure path must behave as documented.
+
+// Eigen's own heap use does not go through operator new: with these, any
+// Eigen allocation made while set_is_malloc_allowed(false) throws (the hot
+// path is instantiated in this file, so the check covers it).
+#include <stdexcept>
+#define EIGEN_RUNTIME_NO_MALLOC
+#define eigen_assert(x) \
+  do {                  \
+    if (!(x)) throw std::logic_error("Eigen assertion failed: " #x); \
+  } while (false)
+
 #include "vic/sim/simulator.h"
 
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 #include <stdexcept>
 
 #include "vic/sim/closed_loop.h"
+
+// Counts heap allocations, to check that the hot path makes none.
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace vic::sim {
 namespace {
@@ -116,6 +142,34 @@ TEST(Simulator, ObserverConvergesAtTheRateLPredicts) {
   // And the rates are the documented ones (SPEC 6: near 150-800 1/s).
   EXPECT_GT(eig.eigenvalues().minCoeff(), 100.0);
   EXPECT_LT(eig.eigenvalues().maxCoeff(), 1000.0);
+}
+
+TEST(Simulator, StepAllocatesNothing) {
+  for (bool share : {false, true}) {
+    for (double rate : {0.0, 500.0}) {
+      Scenario s = PaperScenario(true);
+      s.schedule = FirmSchedule();
+      s.controller.share_plant_model = share;
+      s.controller.rate_Hz = rate;
+      s.controller.torque_limits = true;
+      ClosedLoop<double> loop(s, s.schedule);
+      State<double> x = InitialState<double>(s), k1, next;
+      x.z.setZero();
+      StageOutputs<double> out;
+      StageInputs<double> end;
+      const long before = g_allocations.load();
+      Eigen::internal::set_is_malloc_allowed(false);
+      for (int k = 0; k < 100; ++k) {
+        const double t = 0.2 + k * 1e-4;
+        if (rate > 0.0) loop.ControlUpdate(t, 1.0 / rate, x, Vector3d::Zero(), &x.z, k == 0);
+        loop.Derivative(t, t + 0.5e-4, x, &k1, &out);
+        loop.Step(t, 1e-4, x, k1, &next, &end);
+        x = next;
+      }
+      Eigen::internal::set_is_malloc_allowed(true);
+      EXPECT_EQ(g_allocations.load() - before, 0) << "share " << share << " rate " << rate;
+    }
+  }
 }
 
 TEST(Simulator, StepsLandOnEveryPhaseSwitch) {
