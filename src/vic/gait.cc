@@ -2,20 +2,29 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 namespace vic {
 namespace {
 // A time within this fraction of a period of a switch counts as on it, so a
-// step that landed on a switch does not schedule it again.
-constexpr double kSwitchTol = 1e-12;
+// step that landed on a switch does not schedule it again. A time advanced by
+// t += dt drifts from the switch it should land on by ~n ulp(t): 1e-13 after
+// 1 s and 1e-11 after 10 s of dt = 1e-4 s steps, so 1e-12 is too tight; 1e-9
+// of a period covers that, and straddling a switch by 1e-9 T costs nothing
+// measurable (the zdd jump of SPEC 3 acts for 1e-9 s).
+constexpr double kSwitchTol = 1e-9;
 }  // namespace
 
 bool GaitParameters::IsValid(std::string* error) const {
   std::ostringstream s;
-  const double values[] = {period_s, swing_s, x_start_m, x_end_m, z_stance_m, height_m, y_m};
-  for (double v : values) {
+  const std::pair<const char*, double> fields[] = {
+      {"period_s", period_s}, {"swing_s", swing_s},       {"x_start_m", x_start_m},
+      {"x_end_m", x_end_m},   {"z_stance_m", z_stance_m}, {"height_m", height_m},
+      {"y_m", y_m}};
+  for (const auto& [name, v] : fields) {
     if (!std::isfinite(v)) {
-      if (error) *error = "gait: every parameter must be a finite number";
+      s << "gait: " << name << " = " << v << ", expected a finite number";
+      if (error) *error = s.str();
       return false;
     }
   }
@@ -33,8 +42,12 @@ bool GaitParameters::IsValid(std::string* error) const {
 }
 
 bool CycloidGait::InSwing(double t) const {
-  double tc = std::fmod(t, p_.period_s);
-  if (tc < 0.0) tc += p_.period_s;
+  // The cycle arithmetic of EvaluateInPhaseOf, so that InSwing(t) equals
+  // Evaluate(t).swing even on a switch k T computed in floating point, where
+  // the exact fmod(t, T) and t - floor(t/T) T can fall on either side of it.
+  const double T = p_.period_s;
+  double tc = t - std::floor(t / T) * T;
+  if (tc >= T) tc -= T;
   return tc < p_.swing_s;
 }
 

@@ -1,5 +1,6 @@
 #include "vic/leg_dynamics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -81,11 +82,17 @@ bool InverseKinematics(const LegModel& leg, const Vector3d& foot_H, Vector3d* th
   const double uz = -std::sqrt(yz2 - l1 * l1);
   const double ux = px;
   const double r2 = ux * ux + uz * uz;
-  const double c3 = (r2 - l2 * l2 - l3 * l3) / (2.0 * l2 * l3);
-  if (c3 > 1.0 || c3 < -1.0) {
+  double c3 = (r2 - l2 * l2 - l3 * l3) / (2.0 * l2 * l3);
+  // A target at distance l2 + l3 (or |l2 - l3|) up to round-off, e.g. FK of a
+  // straight knee, gives |c3| = 1 + a few ulps: that is the singular pose, not
+  // an unreachable one. Such c3 is taken as +-1 (sin theta3 = 0), which the
+  // singularity test below then rejects with the right reason.
+  constexpr double kReachRoundOff = 1e-12;
+  if (c3 > 1.0 + kReachRoundOff || c3 < -1.0 - kReachRoundOff) {
     return fail(c3 > 1.0 ? "out of reach: farther than l2 + l3 from the hip pitch joint"
                          : "out of reach: nearer than |l2 - l3| to the hip pitch joint");
   }
+  c3 = std::clamp(c3, -1.0, 1.0);
   const double t3 = std::acos(c3);  // knee branch in (0, pi)
   const double s3 = std::sin(t3);
   const double det = -uz * l2 * l3 * s3;  // det J (SPEC 1)
