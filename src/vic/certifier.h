@@ -1,0 +1,247 @@
+#pragma once
+// Certification of the stability conditions (SPEC 9): is lambda_min(S(t)) >=
+// eps for every t, and if not, where does it break?
+//
+// Schedule conditions (A1, C1-C4, C4p) are certified: S(t) is sampled on a
+// grid, and between two samples t_a < t_b Weyl's inequality with a bound
+// ||Sdot(t)||_2 <= L_S for all t gives
+//
+//   lambda_min(S(t)) >= (lambda_a + lambda_b)/2 - L_S (t_b - t_a)/2   on [t_a, t_b],
+//
+// and symmetrically an upper bound. L_S is the derivative bound of the
+// condition's own Fourier series (ConditionSeries(), SPEC 7 applied to S),
+// which is exact and far tighter than summing the bounds of H, D, K term by
+// term. An interval that neither bound decides is split at its midpoint
+// until it is decided, it is shorter than `interval_tolerance_s` next to a
+// violation, or `max_depth` / `max_evaluations` is reached. Each sample's
+// margin carries an allowance for floating-point round-off, so that a margin
+// within round-off of 0 is neither a proof nor a witness.
+//
+// Assumption 3 and Theorem 1 depend on the leg and gait; they are sampled
+// along the desired motion and reported as sampled-ok / sampled-violated
+// with their sample count: a sampled check proves nothing between samples.
+//
+// Example (the designer's acceptance test):
+//
+//   vic::CertifierOptions options;
+//   options.eps = 1e-3;
+//   const auto results = vic::CertifySchedule(schedule, vic::ConditionSet::kRederived, options);
+//   const bool accepted = vic::OverallVerdict(results) == vic::Verdict::kCertified;
+//
+// Common mistakes:
+//  - A certificate over a horizon shorter than the schedule's period says
+//    nothing about later times (ConditionResult::covers_period tells).
+//  - kInconclusive is not "probably fine": the margin came within round-off
+//    or the budget ran out before a proof.
+
+#include <string>
+#include <vector>
+
+#include "vic/schedule.h"
+#include "vic/stability_conditions.h"
+
+namespace vic {
+
+/// How a check ended (SPEC 9).
+enum class Verdict {
+  kCertified,        ///< lambda_min(S) >= eps proven for every t in the horizon
+  kViolated,         ///< a sample (the witness) has lambda_min(S) < eps beyond round-off
+  kInconclusive,     ///< neither proven nor violated within the depth / evaluation budget
+  kSampledOk,        ///< sampled check: holds at every sample (nothing proven between)
+  kSampledViolated,  ///< sampled check: fails at some sample
+};
+
+/// "certified", "violated", "inconclusive", "sampled-ok", "sampled-violated".
+const char* VerdictName(Verdict v);
+
+/// True for kViolated and kSampledViolated.
+inline bool IsViolation(Verdict v) {
+  return v == Verdict::kViolated || v == Verdict::kSampledViolated;
+}
+
+enum class CheckMethod {
+  kWeylAdaptive,  ///< grid + Weyl bound with adaptive splitting
+  kSampled,       ///< samples along the desired trajectory
+};
+
+/// "weyl-adaptive" or "sampled".
+const char* MethodName(CheckMethod m);
+
+/// A closed time interval, s.
+struct TimeInterval {
+  double begin_s = 0.0;
+  double end_s = 0.0;
+};
+
+struct CertifierOptions {
+  /// The margin: a condition holds at t when lambda_min(S(t)) >= eps (SPEC 8),
+  /// in the unit of each condition's matrix. 0 asks for strict positivity.
+  double eps = 0.0;
+
+  /// Time span [0, horizon_s] checked, s. 0 = the default: one period of the
+  /// schedule for schedule conditions (which then hold for all t >= 0), the
+  /// common period of schedule and gait for Assumption 3, one gait period
+  /// for Theorem 1.
+  double horizon_s = 0.0;
+
+  /// Intervals of the first sampling grid over the horizon. More intervals
+  /// cost evaluations up front but fewer splits for many-harmonic schedules.
+  int initial_intervals = 64;
+
+  /// Splits of one grid interval at most (its pieces are then
+  /// 2^-max_depth of it): the depth limit of SPEC 9. At most kMaxDepthLimit.
+  int max_depth = 30;
+
+  /// Evaluations of S(t) per condition at most; when spent, the undecided
+  /// intervals are reported unresolved (inconclusive unless a witness exists).
+  int max_evaluations = 200000;
+
+  /// An undecided interval that touches a violation is not split below this
+  /// length, s: the ends of violated intervals are located to within it.
+  double interval_tolerance_s = 1e-4;
+
+  /// Sample step along the desired trajectory for Assumption 3 and
+  /// Theorem 1, s (rounded down to divide the gait period). 1 ms resolves the
+  /// paper's 0.25 s swing with 250 samples.
+  double trajectory_step_s = 1e-3;
+
+  /// Checks every field (finite, in range); says which one on failure.
+  bool IsValid(std::string* error) const;
+};
+
+/// Largest allowed CertifierOptions::max_depth (the split stack is fixed-size).
+inline constexpr int kMaxDepthLimit = 60;
+
+/// The outcome of one condition check.
+struct ConditionResult {
+  ConditionId id = ConditionId::kA1H;
+  Verdict verdict = Verdict::kInconclusive;
+  CheckMethod method = CheckMethod::kWeylAdaptive;
+  double eps = 0.0;        ///< the margin asked for
+  double horizon_s = 0.0;  ///< [0, horizon_s] was checked
+  /// The horizon covers a whole period of everything the condition depends
+  /// on, so the verdict holds for all t >= 0 (periodicity).
+  bool covers_period = false;
+  int samples = 0;  ///< evaluations of S(t) (grid, splits, or trajectory samples)
+  int max_depth_reached = 0;
+
+  /// min over the samples of lambda_min(S(t)) - eps (an upper bound on the
+  /// true minimum), and its time in s.
+  double worst_margin = 0.0;
+  double worst_margin_time_s = 0.0;
+  /// Certified: a proven lower bound of lambda_min(S(t)) - eps over the
+  /// horizon (>= 0 up to round-off). Otherwise -infinity.
+  double margin_lower_bound = 0.0;
+
+  /// Violated: the earliest sample time with a negative margin, s, and that margin.
+  bool has_witness = false;
+  double witness_time_s = 0.0;
+  double witness_margin = 0.0;
+
+  /// Violated intervals found, in time order. Certified checks: runs of
+  /// intervals proven violated or undecided next to a violation, ends
+  /// located to within interval_tolerance_s. Sampled checks: runs of failing
+  /// samples, ends at sample times (to within one step).
+  std::vector<TimeInterval> violated_intervals;
+  /// Intervals left undecided (no witness in them) when the depth or
+  /// evaluation budget ran out, or the margin is within round-off of 0.
+  std::vector<TimeInterval> unresolved_intervals;
+
+  /// Certified checks: the bound L_S on ||Sdot||_2 used (the condition's own
+  /// series), and for comparison the term-by-term bound from H, D, K's
+  /// bounds (SPEC 7), in the unit of S per s. 0 for sampled checks.
+  double derivative_bound = 0.0;
+  double termwise_derivative_bound = 0.0;
+  /// The round-off allowance on a sample's margin.
+  double roundoff = 0.0;
+};
+
+/// A schedule condition prepared for fast evaluation: its exact series with
+/// the coefficients laid out flat (3 entries when every coefficient is
+/// diagonal, else the 6 of a symmetric matrix), its norm and derivative
+/// bounds. Margin() is allocation-free.
+class PreparedCondition {
+ public:
+  /// Precondition: IsScheduleCondition(id), IsValidSchedule(s).
+  PreparedCondition(const ImpedanceSchedule& s, ConditionId id);
+
+  /// lambda_min(S(t)) - eps, t in s.
+  double Margin(double t, double eps) const;
+
+  ConditionId id() const { return id_; }
+  double omega_rad_per_s() const { return omega_; }
+  int harmonics() const { return harmonics_; }
+  bool diagonal() const { return diagonal_; }
+  /// sup_t ||S(t)||_2 <= this (||S0|| + sum_k sqrt(||Sc_k||^2 + ||Ss_k||^2)).
+  double norm_bound() const { return norm_bound_; }
+  /// sup_t ||Sdot(t)||_2 <= this: sum_k k w sqrt(||Sc_k||^2 + ||Ss_k||^2)
+  /// (|c cos + s sin| <= sqrt(c^2 + s^2); for a diagonal S the max over the
+  /// entries of the per-entry sums). Never above the SPEC 7 bound of S.
+  double derivative_bound() const { return derivative_bound_; }
+  /// The same bound taken term by term: sum over the condition's terms of
+  /// |weight| times H, D or K's SPEC 7 bound of one derivative more.
+  double termwise_derivative_bound() const { return termwise_bound_; }
+  /// Round-off allowance on Margin() for t in [0, t_max] (s).
+  double Roundoff(double t_max, double eps) const;
+
+ private:
+  struct Harmonic {
+    double c[6];  ///< Sc_k packed like constant_
+    double s[6];  ///< Ss_k
+  };
+  /// v[0..E) = the packed entries of S at angle w t; E = 3 (diagonal) or 6.
+  template <int E>
+  void SumEntries(double wt, double* v) const;
+
+  ConditionId id_;
+  double omega_ = 1.0;
+  int harmonics_ = 0;
+  bool diagonal_ = true;
+  double constant_[6] = {0, 0, 0, 0, 0, 0};  ///< S0: 00, 11, 22, 01, 02, 12
+  std::vector<Harmonic> harmonic_;
+  double norm_bound_ = 0.0;
+  double derivative_bound_ = 0.0;
+  double termwise_bound_ = 0.0;
+};
+
+/// Certifies schedule condition `id` over the horizon (SPEC 9). The verdict
+/// is kCertified, kViolated or kInconclusive; method kWeylAdaptive.
+/// Preconditions: IsScheduleCondition(id), IsValidSchedule(s), options.IsValid().
+ConditionResult CertifyCondition(const ImpedanceSchedule& s, ConditionId id,
+                                 const CertifierOptions& options);
+
+/// CertifyCondition for every condition of `set`, in ScheduleConditions order.
+std::vector<ConditionResult> CertifySchedule(const ImpedanceSchedule& s, ConditionSet set,
+                                             const CertifierOptions& options);
+
+/// Assumption 3 (one side: `upper` false = A3.lower, true = A3.upper) sampled
+/// at the profile's times over the horizon (default: the common period of
+/// schedule and gait). Verdict kSampledOk or kSampledViolated.
+ConditionResult CheckAssumption3(const ImpedanceSchedule& s, const TrajectoryProfile& profile,
+                                 bool upper, const CertifierOptions& options);
+
+/// Theorem 1 for the observer gain X (s/kg), chi = options.eps, sampled over
+/// the horizon (default: one gait period).
+ConditionResult CheckTheorem1(const Matrix3d& X, const TrajectoryProfile& profile,
+                              const CertifierOptions& options);
+
+/// The verdict of a whole check: violated if any result is a violation, else
+/// inconclusive if any is, else certified (sampled-ok results count as
+/// passing, as SPEC 9 allows nothing stronger for them).
+Verdict OverallVerdict(const std::vector<ConditionResult>& results);
+
+/// A result's margin lambda_min(S(t)) - eps over its horizon, for plots:
+/// `points` + 1 equal steps for schedule conditions (from the exact series);
+/// for A3 and T1 the trajectory samples, thinned to at most `points` + 1.
+/// `profile` may be null when `r` is a schedule condition; `X` (s/kg) is used
+/// by T1 only.
+void MarginCurve(const ImpedanceSchedule& s, const TrajectoryProfile* profile, const Matrix3d& X,
+                 const ConditionResult& r, int points, std::vector<double>* time_s,
+                 std::vector<double>* margin);
+
+/// The least common multiple of two periods a, b > 0 (s): the smallest m a
+/// that is an integer multiple of b to relative 1e-9, with m <= max_multiple.
+/// Returns 0 when there is none (incommensurate periods).
+double CommonPeriod(double a_s, double b_s, int max_multiple = 1000);
+
+}  // namespace vic

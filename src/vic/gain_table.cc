@@ -1,0 +1,201 @@
+#include "vic/gain_table.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace vic {
+namespace {
+
+// Symmetry tolerated in a table entry, relative to the matrix's size
+// (printing round-off of the two triangles).
+constexpr double kSymmetryRelTol = 1e-9;
+// A diagonal entry of R below this, relative to the largest, means the next
+// harmonic is not determined by the rows (sampling gaps): the cap stops there.
+constexpr double kRankRelTol = 1e-10;
+// Times within this fraction of the period of t0 + period count as "at the
+// period" (the closing row belongs to the reader, not to the table).
+constexpr double kPeriodEndRelTol = 1e-12;
+
+constexpr int kEntries = 6;  // distinct entries of a symmetric 3x3: 00 11 22 01 02 12
+const int kRow[kEntries] = {0, 1, 2, 0, 0, 1};
+const int kCol[kEntries] = {0, 1, 2, 1, 2, 2};
+
+}  // namespace
+
+bool GainTable::IsValid(std::string* error) const {
+  std::ostringstream s;
+  auto fail = [&]() {
+    if (error) *error = "gain table: " + s.str();
+    return false;
+  };
+  const size_t n = time_s.size();
+  if (n < 1) {
+    s << "no rows";
+    return fail();
+  }
+  if (H.size() != n || D.size() != n || K.size() != n) {
+    s << "H, D, K have " << H.size() << ", " << D.size() << ", " << K.size()
+      << " rows, expected one per time (" << n << ")";
+    return fail();
+  }
+  if (!(std::isfinite(period_s) && period_s > 0.0)) {
+    s << "period_s = " << period_s << ", expected a finite value > 0 s";
+    return fail();
+  }
+  if (!std::isfinite(alpha)) {
+    s << "alpha = " << alpha << ", expected a finite value";
+    return fail();
+  }
+  for (size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(time_s[i])) {
+      s << "row " << i + 1 << ": t = " << time_s[i] << ", expected a finite time";
+      return fail();
+    }
+    if (i > 0 && !(time_s[i] > time_s[i - 1])) {
+      s << "row " << i + 1 << ": t = " << time_s[i] << " s, expected > " << time_s[i - 1]
+        << " s (strictly increasing times)";
+      return fail();
+    }
+    if (time_s[i] - time_s[0] >= period_s * (1.0 - kPeriodEndRelTol)) {
+      s << "row " << i + 1 << ": t = " << time_s[i]
+        << " s, expected < t0 + period = " << time_s[0] + period_s
+        << " s (one period, the closing row excluded)";
+      return fail();
+    }
+    const Matrix3d* m[3] = {&H[i], &D[i], &K[i]};
+    const char* name[3] = {"H", "D", "K"};
+    for (int j = 0; j < 3; ++j) {
+      if (!m[j]->allFinite()) {
+        s << "row " << i + 1 << ": " << name[j] << " has a non-finite entry";
+        return fail();
+      }
+      if ((*m[j] - m[j]->transpose()).norm() > kSymmetryRelTol * m[j]->norm()) {
+        s << "row " << i + 1 << ": " << name[j] << " is not symmetric";
+        return fail();
+      }
+    }
+  }
+  return true;
+}
+
+bool GainTableFitOptions::IsValid(std::string* error) const {
+  std::ostringstream s;
+  if (harmonics < -1) {
+    s << "harmonics = " << harmonics << ", expected -1 (automatic) or >= 0";
+  } else if (max_harmonics < 0) {
+    s << "max_harmonics = " << max_harmonics << ", expected >= 0";
+  } else if (!(std::isfinite(relative_tolerance) && relative_tolerance > 0.0)) {
+    s << "relative_tolerance = " << relative_tolerance << ", expected a finite value > 0";
+  } else {
+    return true;
+  }
+  if (error) *error = "gain table fit: " + s.str();
+  return false;
+}
+
+bool FitGainTable(const GainTable& table, const GainTableFitOptions& options, GainTableFit* out,
+                  std::string* error) {
+  if (!table.IsValid(error) || !options.IsValid(error)) return false;
+  const int n = static_cast<int>(table.time_s.size());
+  const double w = 2.0 * M_PI / table.period_s;
+  // 2N + 1 unknowns need at least as many rows.
+  const int requested = options.harmonics >= 0 ? options.harmonics : options.max_harmonics;
+  int cap = std::min(requested, (n - 1) / 2);
+  const int m = 2 * cap + 1;
+
+  // Design matrix, columns ordered by harmonic so that the leading 2N + 1
+  // columns are the N-harmonic model: [1, cos w t, sin w t, cos 2 w t, ...].
+  Eigen::MatrixXd A(n, m);
+  Eigen::MatrixXd Y(n, 3 * kEntries);
+  const std::vector<Matrix3d>* mats[3] = {&table.H, &table.D, &table.K};
+  for (int i = 0; i < n; ++i) {
+    const double t = table.time_s[i];
+    A(i, 0) = 1.0;
+    for (int k = 1; k <= cap; ++k) {
+      A(i, 2 * k - 1) = std::cos(k * w * t);
+      A(i, 2 * k) = std::sin(k * w * t);
+    }
+    for (int j = 0; j < 3; ++j) {
+      for (int e = 0; e < kEntries; ++e) Y(i, j * kEntries + e) = (*mats[j])[i](kRow[e], kCol[e]);
+    }
+  }
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(A);
+  const Eigen::MatrixXd QtY = qr.householderQ().adjoint() * Y;
+  const Eigen::MatrixXd& QR = qr.matrixQR();
+  const double r_max = QR.diagonal().cwiseAbs().maxCoeff();
+  for (int k = 1; k <= cap; ++k) {
+    if (std::abs(QR(2 * k - 1, 2 * k - 1)) < kRankRelTol * r_max ||
+        std::abs(QR(2 * k, 2 * k)) < kRankRelTol * r_max) {
+      cap = k - 1;
+      break;
+    }
+  }
+
+  std::array<double, 3> scale{};
+  for (int j = 0; j < 3; ++j) {
+    scale[j] = Y.middleCols(j * kEntries, kEntries).cwiseAbs().maxCoeff();
+  }
+  // The N-harmonic least-squares residual is the tail of Q^T y below row
+  // 2N + 1 (exact, no cancellation): pick the smallest N within tolerance.
+  int chosen = cap;
+  if (options.harmonics < 0) {
+    for (int N = 0; N <= cap; ++N) {
+      bool ok = true;
+      for (int j = 0; j < 3 && ok; ++j) {
+        const double rss =
+            QtY.block(2 * N + 1, j * kEntries, n - (2 * N + 1), kEntries).squaredNorm();
+        ok = std::sqrt(rss / (n * kEntries)) <= options.relative_tolerance * scale[j];
+      }
+      if (ok) {
+        chosen = N;
+        break;
+      }
+    }
+  } else {
+    chosen = std::min(options.harmonics, cap);
+  }
+  const int mc = 2 * chosen + 1;
+  const Eigen::MatrixXd coeff =
+      QR.topLeftCorner(mc, mc).triangularView<Eigen::Upper>().solve(QtY.topRows(mc));
+
+  GainTableFit fit;
+  fit.harmonics = chosen;
+  fit.harmonic_cap = cap;
+  ImpedanceSchedule& s = fit.schedule;
+  s.omega_rad_per_s = w;
+  s.alpha = table.alpha;
+  FourierMatrixSeries<double>* series[3] = {&s.H, &s.D, &s.K};
+  auto unpack = [&](int row, int j) {
+    Matrix3d M;
+    for (int e = 0; e < kEntries; ++e) {
+      M(kRow[e], kCol[e]) = M(kCol[e], kRow[e]) = coeff(row, j * kEntries + e);
+    }
+    return M;
+  };
+  for (int j = 0; j < 3; ++j) {
+    series[j]->constant = unpack(0, j);
+    series[j]->cos_coeff.resize(chosen);
+    series[j]->sin_coeff.resize(chosen);
+    for (int k = 1; k <= chosen; ++k) {
+      series[j]->cos_coeff[k - 1] = unpack(2 * k - 1, j);
+      series[j]->sin_coeff[k - 1] = unpack(2 * k, j);
+    }
+  }
+  // Residuals at the rows, from the fitted schedule itself.
+  const Eigen::MatrixXd residual = Y - A.leftCols(mc) * coeff;
+  fit.tolerance_met = true;
+  for (int j = 0; j < 3; ++j) {
+    const auto block = residual.middleCols(j * kEntries, kEntries);
+    fit.residual[j].rms = std::sqrt(block.squaredNorm() / (n * kEntries));
+    fit.residual[j].max = block.cwiseAbs().maxCoeff();
+    fit.residual[j].scale = scale[j];
+    fit.tolerance_met =
+        fit.tolerance_met && fit.residual[j].rms <= options.relative_tolerance * scale[j];
+  }
+  *out = std::move(fit);
+  return true;
+}
+
+}  // namespace vic

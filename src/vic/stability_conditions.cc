@@ -1,0 +1,169 @@
+#include "vic/stability_conditions.h"
+
+#include <sstream>
+
+#include "vic/leg_dynamics.h"
+
+namespace vic {
+
+const char* ConditionName(ConditionId id) {
+  switch (id) {
+    case ConditionId::kA1H:
+      return "A1.H";
+    case ConditionId::kA1D:
+      return "A1.D";
+    case ConditionId::kA1K:
+      return "A1.K";
+    case ConditionId::kC1:
+      return "C1";
+    case ConditionId::kC2:
+      return "C2";
+    case ConditionId::kC3:
+      return "C3";
+    case ConditionId::kC4:
+      return "C4";
+    case ConditionId::kC4p:
+      return "C4p";
+    case ConditionId::kA3Lower:
+      return "A3.lower";
+    case ConditionId::kA3Upper:
+      return "A3.upper";
+    case ConditionId::kT1:
+      return "T1";
+  }
+  return "?";
+}
+
+const char* ConditionFormula(ConditionId id) {
+  switch (id) {
+    case ConditionId::kA1H:
+      return "H";
+    case ConditionId::kA1D:
+      return "D";
+    case ConditionId::kA1K:
+      return "K";
+    case ConditionId::kC1:
+      return "alpha";
+    case ConditionId::kC2:
+      return "K + alpha D - alpha^2 H - alpha Hdot";
+    case ConditionId::kC3:
+      return "D - alpha H - Hdot/2";
+    case ConditionId::kC4:
+      return "alpha K - Kdot/2 - alpha Ddot/2 + alpha Hddot/2";
+    case ConditionId::kC4p:
+      return "alpha Kdot - Kdot/2 - alpha Ddot/2 + alpha D0dot, D0 = Hdot/2";
+    case ConditionId::kA3Lower:
+      return "H - lambda_min(M_e) I";
+    case ConditionId::kA3Upper:
+      return "lambda_max(M_e) I - H";
+    case ConditionId::kT1:
+      return "X + X^T - X^T Mdot_e X";
+  }
+  return "?";
+}
+
+const char* ConditionUnit(ConditionId id) {
+  switch (id) {
+    case ConditionId::kA1H:
+      return "kg";
+    case ConditionId::kA1D:
+      return "N s/m";
+    case ConditionId::kA1K:
+      return "N/m";
+    case ConditionId::kC1:
+      return "1/s";
+    case ConditionId::kC2:
+      return "N/m";
+    case ConditionId::kC3:
+      return "N s/m";
+    case ConditionId::kC4:
+      return "N/(m s)";
+    case ConditionId::kC4p:
+      return "N/(m s)";
+    case ConditionId::kA3Lower:
+      return "kg";
+    case ConditionId::kA3Upper:
+      return "kg";
+    case ConditionId::kT1:
+      return "s/kg";
+  }
+  return "";
+}
+
+std::vector<ConditionId> ScheduleConditions(ConditionSet set) {
+  std::vector<ConditionId> out = {ConditionId::kA1H, ConditionId::kA1D, ConditionId::kA1K,
+                                  ConditionId::kC1,  ConditionId::kC2,  ConditionId::kC3};
+  if (set != ConditionSet::kPaper) out.push_back(ConditionId::kC4);
+  if (set != ConditionSet::kRederived) out.push_back(ConditionId::kC4p);
+  return out;
+}
+
+const char* C4pTotalDerivativeNote() {
+  return "C4p = d/dt ((alpha - 1/2) K - alpha D/2 + alpha D0) is a total time derivative: its "
+         "mean over a period of a periodic schedule is zero, so it cannot hold over a whole "
+         "period of any periodic (or constant) schedule (SPEC 8).";
+}
+
+bool ComputeTrajectoryProfile(const LegModel& leg, const CycloidGait& gait, double max_step_s,
+                              TrajectoryProfile* out, std::string* error) {
+  const double T = gait.parameters().period_s;
+  if (!(max_step_s > 0.0) || !(T > 0.0)) {
+    if (error) *error = "trajectory profile: the gait period and the sample step must be > 0";
+    return false;
+  }
+  const int n = std::max(1, static_cast<int>(std::ceil(T / max_step_s - 1e-9)));
+  out->gait_period_s = T;
+  out->step_s = T / n;
+  out->me_min_kg.resize(n);
+  out->me_max_kg.resize(n);
+  out->me_rate.resize(n);
+  Vector3d theta = Vector3d::Zero();
+  for (int j = 0; j < n; ++j) {
+    const double t = j * out->step_s;
+    const GaitSample g = gait.Evaluate(t);
+    std::string why;
+    auto fail = [&](const std::string& what) {
+      if (error) {
+        std::ostringstream s;
+        s << "desired gait at t = " << t << " s: " << what;
+        *error = s.str();
+      }
+      return false;
+    };
+    if (!InverseKinematics(leg, g.position_H, &theta, &why)) return fail(why);
+    OperationalSpaceTerms terms;
+    // M_e does not depend on the joint rates; J^-1 qd_ed is formed below.
+    if (!OperationalSpace(leg, theta, Vector3d::Zero(), &terms, &why)) return fail(why);
+    const Eigen::SelfAdjointEigenSolver<Matrix3d> eig(terms.Me, Eigen::EigenvaluesOnly);
+    out->me_min_kg[j] = eig.eigenvalues()(0);
+    out->me_max_kg[j] = eig.eigenvalues()(2);
+    // thetad_d = J^-1 qd_ed (J is invertible: OperationalSpace checked it).
+    const Vector3d thetad = FootJacobian(leg, theta).partialPivLu().solve(g.velocity_H);
+    out->me_rate[j] = OperationalInertiaRate(leg, theta, thetad);
+  }
+  return true;
+}
+
+void Assumption3Margins(const Matrix3d& H, double me_min_kg, double me_max_kg, double eps,
+                        double* lower, double* upper) {
+  double h_min, h_max;
+  if (H(0, 1) == 0.0 && H(0, 2) == 0.0 && H(1, 2) == 0.0) {
+    h_min = H.diagonal().minCoeff();
+    h_max = H.diagonal().maxCoeff();
+  } else {
+    Eigen::SelfAdjointEigenSolver<Matrix3d> eig;
+    eig.computeDirect(H, Eigen::EigenvaluesOnly);
+    h_min = eig.eigenvalues()(0);
+    h_max = eig.eigenvalues()(2);
+  }
+  // lambda_min(M_e) I <= H  <=>  lambda_min(H) >= lambda_min(M_e), and likewise above.
+  *lower = h_min - me_min_kg - eps;
+  *upper = me_max_kg - h_max - eps;
+}
+
+Matrix3d Theorem1Matrix(const Matrix3d& X, const Matrix3d& me_rate) {
+  const Matrix3d S = X + X.transpose() - X.transpose() * me_rate * X;
+  return 0.5 * (S + S.transpose());
+}
+
+}  // namespace vic
