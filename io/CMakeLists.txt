@@ -7,6 +7,8 @@ add_library(vic_io
   timeseries_csv.cc
   simulation_plots.cc
   model_report.cc
+  schedule_io.cc
+  verify_report.cc
 )
 target_include_directories(vic_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vic_io

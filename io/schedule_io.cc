@@ -1,0 +1,490 @@
+#include "vic/io/schedule_io.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <vector>
+
+#include "vic/io/atomic_file.h"
+#include "vic/io/input_error.h"
+
+namespace vic::io {
+namespace {
+
+// Asymmetry tolerated in a full coefficient, relative to its largest entry:
+// hand-written files are exact, exported ones may carry print round-off.
+constexpr double kSymmetryRelTol = 1e-12;
+// How closely a closing row at t0 + period must repeat the first row,
+// relative to the matrix's largest |entry| over the table: a table printed
+// with 7 or more significant digits passes, a table that is not periodic does not.
+constexpr double kClosingRowRelTol = 1e-6;
+// A last time within this fraction of the period of t0 + period is "at the period".
+constexpr double kPeriodEndRelTol = 1e-9;
+
+const char* const kMatrixNames[3] = {"H", "D", "K"};
+const char* const kMatrixUnits[3] = {"kg", "N s/m", "N/m"};
+
+// ---------------------------------------------------------------------------
+// YAML
+
+const char* const kCoefficientExpected =
+    "expected a list of 3 numbers (diagonal) or a 3x3 list of rows (full symmetric)";
+
+Matrix3d ReadCoefficient(const YamlNode& node, const std::string& unit, const std::string& suffix) {
+  if (node.IsSequence() && node.node().size() == 3) {
+    const std::vector<YamlNode> e = node.Elements();
+    const bool numbers = e[0].IsScalar() && e[1].IsScalar() && e[2].IsScalar();
+    const bool rows = e[0].IsSequence() && e[1].IsSequence() && e[2].IsSequence();
+    if (numbers)
+      return Vector3d(e[0].Number(unit), e[1].Number(unit), e[2].Number(unit)).asDiagonal();
+    if (rows) {
+      const Matrix3d M = node.Matrix3(unit);
+      const double tol = kSymmetryRelTol * M.cwiseAbs().maxCoeff();
+      for (int i = 0; i < 3; ++i) {
+        for (int j = i + 1; j < 3; ++j) {
+          if (std::abs(M(i, j) - M(j, i)) > tol) {
+            std::ostringstream m;
+            m << "expected a symmetric matrix" << suffix << ", but row " << i + 1 << " column "
+              << j + 1 << " = " << FormatYamlNumber(M(i, j)) << " and row " << j + 1 << " column "
+              << i + 1 << " = " << FormatYamlNumber(M(j, i));
+            node.Fail(m.str());
+          }
+        }
+      }
+      return 0.5 * (M + M.transpose());
+    }
+  }
+  const std::string got = node.IsScalar() ? "a single value " + node.Describe() : node.Describe();
+  node.Fail(std::string(kCoefficientExpected) + suffix + ", got " + got);
+}
+
+std::vector<Matrix3d> ReadCoefficientList(const YamlNode& node, const std::string& unit) {
+  // The common slip: one coefficient where a list of them is expected.
+  if (node.IsSequence() && node.node().size() == 3) {
+    bool all_numbers = true;
+    for (std::size_t i = 0; i < node.node().size(); ++i) {
+      all_numbers = all_numbers && node.node()[i].IsScalar();
+    }
+    if (all_numbers) {
+      node.Fail(
+          "expected a list of coefficients, one per harmonic (e.g. [[0.01, 0.01, 0.01]] "
+          "for harmonic 1 only), got a list of numbers");
+    }
+  }
+  std::vector<Matrix3d> out;
+  const std::vector<YamlNode> e = node.Elements();
+  for (std::size_t i = 0; i < e.size(); ++i) {
+    out.push_back(ReadCoefficient(e[i], unit, " (harmonic " + std::to_string(i + 1) + ")"));
+  }
+  return out;
+}
+
+FourierMatrixSeries<double> ReadSeries(const YamlNode& node, const std::string& unit) {
+  node.CheckKeys({"constant", "cos", "sin"});
+  FourierMatrixSeries<double> a;
+  a.constant = ReadCoefficient(node.Required("constant"), unit, "");
+  if (const auto c = node.Optional("cos")) a.cos_coeff = ReadCoefficientList(*c, unit);
+  if (const auto s = node.Optional("sin")) a.sin_coeff = ReadCoefficientList(*s, unit);
+  const std::size_t n = std::max(a.cos_coeff.size(), a.sin_coeff.size());
+  a.cos_coeff.resize(n, Matrix3d::Zero());
+  a.sin_coeff.resize(n, Matrix3d::Zero());
+  return a;
+}
+
+bool IsDiagonal(const Matrix3d& A) { return A(0, 1) == 0.0 && A(0, 2) == 0.0 && A(1, 2) == 0.0; }
+
+bool AllDiagonal(const FourierMatrixSeries<double>& a) {
+  bool d = IsDiagonal(a.constant);
+  for (int k = 0; k < a.harmonics(); ++k) {
+    d = d && IsDiagonal(a.cos_coeff[k]) && IsDiagonal(a.sin_coeff[k]);
+  }
+  return d;
+}
+
+std::string FlowCoefficient(const Matrix3d& A, bool diagonal) {
+  std::ostringstream o;
+  if (diagonal) {
+    o << "[" << FormatYamlNumber(A(0, 0)) << ", " << FormatYamlNumber(A(1, 1)) << ", "
+      << FormatYamlNumber(A(2, 2)) << "]";
+    return o.str();
+  }
+  o << "[";
+  for (int i = 0; i < 3; ++i) {
+    o << (i ? ", " : "") << "[" << FormatYamlNumber(A(i, 0)) << ", " << FormatYamlNumber(A(i, 1))
+      << ", " << FormatYamlNumber(A(i, 2)) << "]";
+  }
+  o << "]";
+  return o.str();
+}
+
+void WriteComment(std::ostream& o, const std::string& comment) {
+  if (comment.empty()) return;
+  std::istringstream lines(comment);
+  std::string line;
+  while (std::getline(lines, line)) o << "# " << line << "\n";
+}
+
+std::string ReadTextFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw InputError(path, "",
+                     std::filesystem::exists(path) ? "cannot read the file" : "no such file");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// ---------------------------------------------------------------------------
+// CSV
+
+std::string Trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r");
+  return s.substr(b, e - b + 1);
+}
+
+std::vector<std::string> SplitCommas(const std::string& line) {
+  std::vector<std::string> out;
+  std::string field;
+  std::istringstream in(line);
+  while (std::getline(in, field, ',')) out.push_back(Trim(field));
+  if (!line.empty() && line.back() == ',') out.push_back("");
+  return out;
+}
+
+bool ParseNumber(const std::string& s, double* out) {
+  if (s.empty()) return false;
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v)) return false;
+  *out = v;
+  return true;
+}
+
+std::string Location(int line) { return "line " + std::to_string(line); }
+
+// A column of a matrix entry: H12 -> matrix 0, entry (0, 1).
+struct EntryColumn {
+  int matrix = -1;
+  int row = 0, col = 0;
+};
+
+}  // namespace
+
+ImpedanceSchedule ReadSchedule(const YamlNode& node) {
+  node.CheckKeys({"period_s", "omega_rad_per_s", "alpha", "H", "D", "K"});
+  ImpedanceSchedule s;
+  const auto period = node.Optional("period_s");
+  const auto omega = node.Optional("omega_rad_per_s");
+  if (period && omega) {
+    omega->Fail("give either period_s or omega_rad_per_s, not both");
+  } else if (period) {
+    s.omega_rad_per_s = 2.0 * M_PI / period->Positive("s");
+  } else if (omega) {
+    s.omega_rad_per_s = omega->Positive("rad/s");
+  } else {
+    node.Fail("missing the base frequency: give period_s (s) or omega_rad_per_s (rad/s)");
+  }
+  s.alpha = node.Required("alpha").Number("1/s");
+  s.H = ReadSeries(node.Required("H"), kMatrixUnits[0]);
+  s.D = ReadSeries(node.Required("D"), kMatrixUnits[1]);
+  s.K = ReadSeries(node.Required("K"), kMatrixUnits[2]);
+  std::string error;
+  if (!IsValidSchedule(s, &error)) node.Fail(error);
+  return s;
+}
+
+ImpedanceSchedule LoadScheduleYaml(const std::string& path) {
+  return ReadSchedule(YamlNode::LoadFile(path));
+}
+
+std::string ScheduleToYaml(const ImpedanceSchedule& s, const std::string& comment) {
+  std::ostringstream o;
+  WriteComment(o, comment);
+  o << "# VIC impedance schedule (SPEC 7): A(t) = A0 + sum_k ( Ac_k cos(k w t) + As_k sin(k w t) "
+       ")\n"
+       "# for A = H (kg), D (N s/m), K (N/m). A coefficient is [a, b, c] (diagonal) or a 3x3\n"
+       "# list of rows (full symmetric); cos/sin list harmonics k = 1, 2, ...\n";
+  o << "omega_rad_per_s: " << FormatYamlNumber(s.omega_rad_per_s) << "  # period "
+    << FormatYamlNumber(s.period_s()) << " s\n";
+  o << "alpha: " << FormatYamlNumber(s.alpha) << "  # 1/s\n";
+  const FourierMatrixSeries<double>* series[3] = {&s.H, &s.D, &s.K};
+  for (int j = 0; j < 3; ++j) {
+    const FourierMatrixSeries<double>& a = *series[j];
+    const bool diagonal = AllDiagonal(a);
+    o << kMatrixNames[j] << ":  # " << kMatrixUnits[j] << (diagonal ? "" : ", full") << "\n";
+    o << "  constant: " << FlowCoefficient(a.constant, diagonal) << "\n";
+    if (a.harmonics() == 0) continue;
+    o << "  cos:\n";
+    for (const Matrix3d& c : a.cos_coeff) o << "    - " << FlowCoefficient(c, diagonal) << "\n";
+    o << "  sin:\n";
+    for (const Matrix3d& c : a.sin_coeff) o << "    - " << FlowCoefficient(c, diagonal) << "\n";
+  }
+  return o.str();
+}
+
+void WriteScheduleYaml(const std::string& path, const ImpedanceSchedule& s, bool overwrite,
+                       const std::string& comment) {
+  WriteFileAtomically(path, ScheduleToYaml(s, comment), overwrite);
+}
+
+GainTableFile ParseGainTableCsv(const std::string& text, const std::string& file,
+                                std::optional<double> alpha) {
+  GainTableFile out;
+  std::optional<double> header_alpha, header_period;
+  std::vector<std::string> names;
+  std::vector<EntryColumn> columns;
+  int time_column = -1;
+  bool present[3][3][3] = {};
+  std::vector<int> row_lines;
+
+  std::istringstream in(text);
+  std::string raw;
+  int line_no = 0;
+  GainTable& table = out.table;
+  while (std::getline(in, raw)) {
+    ++line_no;
+    const std::string line = Trim(raw);
+    if (line.empty()) continue;
+    if (line[0] == '#') {
+      const std::string body = Trim(line.substr(1));
+      for (const char* key : {"alpha", "period_s"}) {
+        const std::string k = key;
+        if (body.compare(0, k.size(), k) != 0) continue;
+        const std::string rest = Trim(body.substr(k.size()));
+        if (rest.empty() || rest[0] != ':') continue;  // a comment that starts with the word
+        const std::string value = Trim(rest.substr(1));
+        double v = 0.0;
+        const bool is_alpha = k == "alpha";
+        if (!ParseNumber(value, &v) || (!is_alpha && !(v > 0.0))) {
+          throw InputError(file, Location(line_no) + ": " + k,
+                           std::string("expected ") +
+                               (is_alpha ? "a finite number in 1/s" : "a number > 0 in s") +
+                               ", got '" + value + "'");
+        }
+        (is_alpha ? header_alpha : header_period) = v;
+      }
+      continue;
+    }
+    if (names.empty()) {
+      // The header row names the columns.
+      names = SplitCommas(line);
+      columns.resize(names.size());
+      std::map<std::string, int> seen;
+      for (std::size_t c = 0; c < names.size(); ++c) {
+        const std::string& n = names[c];
+        const std::string field = Location(line_no) + ", column " + std::to_string(c + 1);
+        if (seen.count(n)) throw InputError(file, field, "column '" + n + "' appears twice");
+        seen[n] = 1;
+        if (n == "t" || n == "t_s") {
+          time_column = static_cast<int>(c);
+          continue;
+        }
+        const char* letters = "HDK";
+        const auto m = n.size() == 3 ? std::string(letters).find(n[0]) : std::string::npos;
+        const bool digits =
+            n.size() == 3 && n[1] >= '1' && n[1] <= '3' && n[2] >= '1' && n[2] <= '3';
+        if (m == std::string::npos || !digits) {
+          throw InputError(file, field,
+                           "unknown column '" + n +
+                               "'; expected t and the entries of H, D, K as H11, H12, ... K33");
+        }
+        const int i = n[1] - '1', j = n[2] - '1';
+        if (i > j) {
+          throw InputError(file, field,
+                           "column '" + n + "': give the upper triangle (" + n[0] + n[2] + n[1] +
+                               "), the matrices are symmetric");
+        }
+        columns[c] = {static_cast<int>(m), i, j};
+        present[m][i][j] = true;
+      }
+      if (time_column < 0) {
+        throw InputError(file, Location(line_no), "no time column: expected a column named t (s)");
+      }
+      for (int m = 0; m < 3; ++m) {
+        int diag = 0, off = 0;
+        for (int i = 0; i < 3; ++i) {
+          for (int j = i; j < 3; ++j) (i == j ? diag : off) += present[m][i][j] ? 1 : 0;
+        }
+        const std::string M = kMatrixNames[m];
+        if (!(diag == 3 && (off == 0 || off == 3))) {
+          throw InputError(file, Location(line_no),
+                           "columns of " + M + ": expected " + M + "11," + M + "22," + M +
+                               "33 (diagonal) or " + M + "11," + M + "12," + M + "13," + M + "22," +
+                               M + "23," + M + "33 (full symmetric)");
+        }
+        out.full[m] = off == 3;
+      }
+      continue;
+    }
+    // A data row.
+    const std::vector<std::string> fields = SplitCommas(line);
+    if (fields.size() != names.size()) {
+      throw InputError(file, Location(line_no),
+                       "expected " + std::to_string(names.size()) +
+                           " comma-separated values (as in the header), got " +
+                           std::to_string(fields.size()));
+    }
+    Matrix3d M[3] = {Matrix3d::Zero(), Matrix3d::Zero(), Matrix3d::Zero()};
+    double t = 0.0;
+    for (std::size_t c = 0; c < fields.size(); ++c) {
+      double v = 0.0;
+      if (!ParseNumber(fields[c], &v)) {
+        throw InputError(file, Location(line_no) + ", column " + names[c],
+                         "expected a finite number" +
+                             std::string(static_cast<int>(c) == time_column ? " in s" : "") +
+                             ", got '" + fields[c] + "'");
+      }
+      if (static_cast<int>(c) == time_column) {
+        t = v;
+      } else {
+        const EntryColumn& e = columns[c];
+        M[e.matrix](e.row, e.col) = M[e.matrix](e.col, e.row) = v;
+      }
+    }
+    if (!table.time_s.empty() && !(t > table.time_s.back())) {
+      std::ostringstream m;
+      m << "expected a time > " << table.time_s.back() << " s (times must strictly increase), got "
+        << fields[time_column];
+      throw InputError(file, Location(line_no) + ", column " + names[time_column], m.str());
+    }
+    table.time_s.push_back(t);
+    table.H.push_back(M[0]);
+    table.D.push_back(M[1]);
+    table.K.push_back(M[2]);
+    row_lines.push_back(line_no);
+  }
+  if (names.empty()) throw InputError(file, "", "no header row (expected t,H11,H22,...)");
+  const int n = static_cast<int>(table.time_s.size());
+  out.rows_read = n;
+  if (n == 0) throw InputError(file, "", "no data rows after the header");
+
+  // The period and the closing row (see the header of schedule_io.h).
+  const double t0 = table.time_s.front(), t_last = table.time_s.back();
+  bool closing = false;
+  if (header_period) {
+    table.period_s = *header_period;
+    out.period_from_header = true;
+    if (t_last - t0 > table.period_s * (1.0 + kPeriodEndRelTol)) {
+      std::ostringstream m;
+      m << "t = " << t_last << " s lies beyond t0 + period_s = " << t0 + table.period_s
+        << " s; a table holds one period";
+      throw InputError(file, Location(row_lines.back()) + ", column t", m.str());
+    }
+    closing = std::abs(t_last - t0 - table.period_s) <= kPeriodEndRelTol * table.period_s;
+  } else {
+    if (n < 2) {
+      throw InputError(file, "",
+                       "one row and no '# period_s: P' header: the period cannot be known");
+    }
+    table.period_s = t_last - t0;
+    closing = true;
+  }
+  if (closing) {
+    if (n < 2) throw InputError(file, "", "the only row is the closing row at t0 + period");
+    const std::vector<Matrix3d>* mats[3] = {&table.H, &table.D, &table.K};
+    for (int m = 0; m < 3; ++m) {
+      double scale = 0.0;
+      for (const Matrix3d& A : *mats[m]) scale = std::max(scale, A.cwiseAbs().maxCoeff());
+      const double gap = ((*mats[m]).back() - (*mats[m]).front()).cwiseAbs().maxCoeff();
+      if (gap > kClosingRowRelTol * scale) {
+        std::ostringstream msg;
+        msg << "the row at t = " << t_last << " s = t0 + period must repeat the first row (a "
+            << "periodic table), but " << kMatrixNames[m] << " differs by " << gap;
+        if (!header_period) {
+          msg << "; without a '# period_s: P' header the period is the span of the times, so "
+                 "either close the table with a copy of the first row or give the period";
+        }
+        throw InputError(file, Location(row_lines.back()), msg.str());
+      }
+    }
+    table.time_s.pop_back();
+    table.H.pop_back();
+    table.D.pop_back();
+    table.K.pop_back();
+    out.closing_row_dropped = true;
+  }
+  if (alpha) {
+    table.alpha = *alpha;
+  } else if (header_alpha) {
+    table.alpha = *header_alpha;
+    out.alpha_from_header = true;
+  } else {
+    throw InputError(file, "alpha",
+                     "not given: add a '# alpha: A' line (A in 1/s) or pass --alpha A");
+  }
+  std::string error;
+  if (!table.IsValid(&error)) throw InputError(file, "", error);
+  return out;
+}
+
+GainTableFile LoadGainTableCsv(const std::string& path, std::optional<double> alpha) {
+  return ParseGainTableCsv(ReadTextFile(path), path, alpha);
+}
+
+std::string GainTableToCsv(const ImpedanceSchedule& s, int rows, int significant_digits,
+                           const std::string& comment) {
+  std::ostringstream o;
+  WriteComment(o, comment);
+  const double P = s.period_s();
+  o << "# VIC gain table: H (kg), D (N s/m), K (N/m) sampled at " << rows
+    << " equal steps over one period, t in s; the last row (t = period) repeats the first.\n";
+  o << "# alpha: " << FormatYamlNumber(s.alpha) << "\n";
+  o << "# period_s: " << FormatYamlNumber(P) << "\n";
+  const FourierMatrixSeries<double>* series[3] = {&s.H, &s.D, &s.K};
+  bool diagonal[3];
+  o << "t";
+  for (int m = 0; m < 3; ++m) {
+    diagonal[m] = AllDiagonal(*series[m]);
+    for (int i = 0; i < 3; ++i) {
+      for (int j = i; j < 3; ++j) {
+        if (diagonal[m] && i != j) continue;
+        o << "," << kMatrixNames[m] << i + 1 << j + 1;
+      }
+    }
+  }
+  o << "\n";
+  char buffer[40];
+  auto number = [&](double v) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", significant_digits, v);
+    return std::string(buffer);
+  };
+  std::string first_values;
+  for (int r = 0; r <= rows; ++r) {
+    const double t = (r == rows) ? P : r * P / rows;
+    o << number(t);
+    if (r == rows) {
+      o << first_values << "\n";  // the closing row repeats the first exactly
+      break;
+    }
+    std::ostringstream values;
+    for (int m = 0; m < 3; ++m) {
+      const Matrix3d A = series[m]->Evaluate(s.omega_rad_per_s, t);
+      for (int i = 0; i < 3; ++i) {
+        for (int j = i; j < 3; ++j) {
+          if (diagonal[m] && i != j) continue;
+          values << "," << number(A(i, j));
+        }
+      }
+    }
+    if (r == 0) first_values = values.str();
+    o << values.str() << "\n";
+  }
+  return o.str();
+}
+
+void WriteGainTableCsv(const std::string& path, const ImpedanceSchedule& s, int rows,
+                       int significant_digits, bool overwrite, const std::string& comment) {
+  WriteFileAtomically(path, GainTableToCsv(s, rows, significant_digits, comment), overwrite);
+}
+
+}  // namespace vic::io
