@@ -1,0 +1,226 @@
+// `vic verify`: is this gain schedule stable, and if not, where does it
+// break? Certifies the conditions of SPEC 8 over a period (SPEC 9) and
+// samples Assumption 3 and Theorem 1 along the desired gait.
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include "commands.h"
+#include "vic/certifier.h"
+#include "vic/gain_table.h"
+#include "vic/gait.h"
+#include "vic/io/atomic_file.h"
+#include "vic/io/input_error.h"
+#include "vic/io/leg_yaml.h"
+#include "vic/io/scenario_yaml.h"
+#include "vic/io/schedule_io.h"
+#include "vic/io/verify_report.h"
+#include "vic/leg_model.h"
+#include "vic/schedule.h"
+#include "vic/stability_conditions.h"
+
+namespace vic::cli {
+namespace {
+
+struct VerifyArgs {
+  std::string schedule_file;  // empty: the paper's schedule (or --table)
+  std::string table_file;
+  std::optional<double> alpha;
+  std::string conditions = "rederived";
+  double eps = 0.0;
+  std::string leg_file;
+  std::string gait_file;
+  double observer_gain = 0.01;  // X = x I, s/kg (SPEC 6 default)
+  double horizon_s = 0.0;
+  int harmonics = -1;
+  bool json = false;
+  std::string plot_file;
+  bool force = false;
+};
+
+void CheckArgs(const VerifyArgs& a) {
+  if (!a.schedule_file.empty() && !a.table_file.empty()) {
+    throw io::InputError("", "--table", "give a schedule file or --table, not both");
+  }
+  if (a.alpha && a.table_file.empty()) {
+    throw io::InputError("", "--alpha",
+                         "applies to a gain table only (--table); a schedule file states alpha");
+  }
+  if (a.alpha && !std::isfinite(*a.alpha)) {
+    throw io::InputError("", "--alpha", "expected a finite number in 1/s");
+  }
+  if (!(std::isfinite(a.eps) && a.eps >= 0.0)) {
+    throw io::InputError("", "--eps",
+                         "expected a finite number >= 0, got " + std::to_string(a.eps));
+  }
+  if (!(std::isfinite(a.horizon_s) && a.horizon_s >= 0.0)) {
+    throw io::InputError(
+        "", "--horizon",
+        "expected a finite number >= 0 in s (0 = one period), got " + std::to_string(a.horizon_s));
+  }
+  if (!(std::isfinite(a.observer_gain) && a.observer_gain > 0.0)) {
+    throw io::InputError(
+        "", "--X",
+        "expected a finite number > 0 in s/kg (X = x I), got " + std::to_string(a.observer_gain));
+  }
+  if (a.harmonics < -1) {
+    throw io::InputError("", "--harmonics", "expected -1 (automatic) or a count >= 0");
+  }
+}
+
+void RunVerify(const VerifyArgs& args) {
+  CheckArgs(args);
+  if (!args.plot_file.empty()) io::CheckWritable(args.plot_file, args.force);
+
+  io::VerifyInputs in;
+  if (!args.table_file.empty()) {
+    const io::GainTableFile file = io::LoadGainTableCsv(args.table_file, args.alpha);
+    GainTableFitOptions fit_options;
+    fit_options.harmonics = args.harmonics;
+    GainTableFit fit;
+    std::string why;
+    if (!FitGainTable(file.table, fit_options, &fit, &why)) {
+      throw io::InputError(args.table_file, "", why);
+    }
+    in.schedule = fit.schedule;
+    in.schedule_source = args.table_file + " (gain table, fitted)";
+    io::TableSummary t;
+    t.file = args.table_file;
+    t.rows_read = file.rows_read;
+    t.closing_row_dropped = file.closing_row_dropped;
+    t.period_s = file.table.period_s;
+    t.period_from_header = file.period_from_header;
+    t.alpha_from_header = file.alpha_from_header;
+    t.harmonics = fit.harmonics;
+    t.harmonic_cap = fit.harmonic_cap;
+    t.tolerance_met = fit.tolerance_met;
+    t.relative_tolerance = fit_options.relative_tolerance;
+    t.residual = fit.residual;
+    in.table = t;
+    if (!fit.tolerance_met) {
+      in.notes.push_back(
+          "the Fourier fit does not reproduce the table within its tolerance; "
+          "the verdicts are for the fitted interpolant, which differs from the "
+          "table by the residual shown");
+    }
+  } else if (!args.schedule_file.empty()) {
+    in.schedule = io::LoadScheduleYaml(args.schedule_file);
+    in.schedule_source = args.schedule_file;
+  } else {
+    in.schedule = PaperSchedule();
+    in.schedule_source = "built-in: the paper's Table 1 schedule (as data/paper_schedule.yaml)";
+  }
+
+  const ConditionSet set = args.conditions == "paper"  ? ConditionSet::kPaper
+                           : args.conditions == "both" ? ConditionSet::kBoth
+                                                       : ConditionSet::kRederived;
+  in.condition_set = args.conditions;
+  in.eps = args.eps;
+
+  CertifierOptions options;
+  options.eps = args.eps;
+  options.horizon_s = args.horizon_s;
+  std::string why;
+  if (!options.IsValid(&why)) throw io::InputError("", "", why);
+
+  std::vector<ConditionResult> results = CertifySchedule(in.schedule, set, options);
+
+  // Trajectory-dependent checks along the desired gait.
+  const LegModel leg = args.leg_file.empty() ? PaperLeg() : io::LoadLegYaml(args.leg_file);
+  const GaitParameters gait_parameters =
+      args.gait_file.empty() ? GaitParameters{} : io::LoadGaitYaml(args.gait_file);
+  if (!gait_parameters.IsValid(&why)) {
+    throw io::InputError(args.gait_file, "", why);
+  }
+  const CycloidGait gait(gait_parameters);
+  TrajectoryProfile profile;
+  if (!ComputeTrajectoryProfile(leg, gait, options.trajectory_step_s, &profile, &why)) {
+    throw io::InputError(args.gait_file.empty() ? args.leg_file : args.gait_file, "gait",
+                         why + " (leg '" + leg.name + "')");
+  }
+  results.push_back(CheckAssumption3(in.schedule, profile, false, options));
+  results.push_back(CheckAssumption3(in.schedule, profile, true, options));
+  const Matrix3d X = args.observer_gain * Matrix3d::Identity();
+  results.push_back(CheckTheorem1(X, profile, options));
+  in.observer_gain_X = X;
+  in.leg = "'" + leg.name + "' (" + (args.leg_file.empty() ? "built-in" : args.leg_file) + ")";
+  std::ostringstream gait_text;
+  gait_text << (args.gait_file.empty() ? "built-in: the paper's Table 1 gait" : args.gait_file)
+            << ", period " << gait_parameters.period_s << " s, sampled every "
+            << profile.step_s * 1e3 << " ms";
+  in.gait = gait_text.str();
+
+  if (set != ConditionSet::kRederived) in.notes.push_back(C4pTotalDerivativeNote());
+  if (CommonPeriod(in.schedule.period_s(), gait_parameters.period_s) == 0.0 &&
+      args.horizon_s == 0.0) {
+    in.notes.push_back(
+        "the schedule and gait periods have no common multiple within 1000 "
+        "periods: Assumption 3 was sampled over the longer period only");
+  }
+  for (const ConditionResult& r : results) {
+    if (!r.covers_period) {
+      std::ostringstream note;
+      note << ConditionName(r.id) << " was checked on [0, " << r.horizon_s
+           << "] s, less than a period: its verdict says nothing of later times";
+      in.notes.push_back(note.str());
+    }
+  }
+
+  if (args.json) {
+    std::cout << io::VerifyReportJson(in, results).dump(2) << "\n";
+  } else {
+    std::cout << io::FormatVerifyReport(in, results);
+  }
+  if (!args.plot_file.empty()) {
+    std::vector<io::MarginCurveData> curves(results.size());
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      MarginCurve(in.schedule, &profile, X, results[i], 1000, &curves[i].time_s, &curves[i].margin);
+    }
+    io::WriteVerifyPlot(args.plot_file, in, results, curves, args.force);
+  }
+  ExitCode() = io::VerifyExitCode(OverallVerdict(results));
+}
+
+}  // namespace
+
+void RegisterVerifyCommand(CLI::App& app) {
+  auto args = std::make_shared<VerifyArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "verify",
+      "Check a gain schedule's stability conditions (SPEC 8-9): certify A1 and C1-C4 (or the "
+      "paper's C4p) for all t, sample Assumption 3 and Theorem 1 along the gait. Exit code 0 "
+      "certified, 1 violated, 3 inconclusive, 2 bad input.");
+  cmd->add_option("schedule", args->schedule_file,
+                  "schedule YAML file (default: the paper's Table 1 schedule)");
+  cmd->add_option("--table", args->table_file,
+                  "a sampled gain table (CSV) instead, fitted by a periodic Fourier series");
+  cmd->add_option("--alpha", args->alpha, "alpha in 1/s for a gain table (overrides '# alpha:')");
+  cmd->add_option("--harmonics", args->harmonics,
+                  "harmonics of the gain-table fit (default -1: the fewest that fit)")
+      ->capture_default_str();
+  cmd->add_option("--conditions", args->conditions,
+                  "condition set: rederived (A1, C1-C4), paper (A1, C1-C3, C4p) or both")
+      ->check(CLI::IsMember({"rederived", "paper", "both"}))
+      ->capture_default_str();
+  cmd->add_option("--eps", args->eps, "margin: each condition needs lambda_min >= eps")
+      ->capture_default_str();
+  cmd->add_option("--leg", args->leg_file,
+                  "leg YAML file for Assumption 3 and Theorem 1 "
+                  "(default: the paper's leg)");
+  cmd->add_option("--gait", args->gait_file, "gait YAML file (default: the paper's gait)");
+  cmd->add_option("--X", args->observer_gain, "observer gain X = x I in s/kg for Theorem 1")
+      ->capture_default_str();
+  cmd->add_option("--horizon", args->horizon_s,
+                  "checked span [0, S] in s (default 0: one schedule period; the common period "
+                  "with the gait for Assumption 3)")
+      ->capture_default_str();
+  cmd->add_flag("--json", args->json, "print one JSON object instead of the report");
+  cmd->add_option("--plot", args->plot_file, "write a PNG of every condition's margin over time");
+  cmd->add_flag("--force", args->force, "overwrite an existing plot file");
+  cmd->callback([args] { RunVerify(*args); });
+}
+
+}  // namespace vic::cli
