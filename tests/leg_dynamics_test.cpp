@@ -961,6 +961,18 @@ TEST(InverseKinematics, RejectsFootLevelWithHipRollAxis) {
   ExpectIkFails(leg, target, "level with the hip roll axis");
 }
 
+TEST(InverseKinematics, RejectsFootExactlyLevelWithHipRollAxisAsSingular) {
+  // FK of a pose with u_z = 0 puts the target on the circle y^2 + z^2 = l1^2
+  // up to round-off: the reason must be the singular pose, not "out of reach".
+  const LegModel leg = PaperLeg();
+  const double l2 = leg.length_m[1], l3 = leg.length_m[2];
+  for (double t1 : {-0.9, -0.3, 0.0, 0.2, 0.7, 1.3}) {
+    // theta3 = pi/2 and tan theta2 = l2/l3 give u_z = -l2 cos theta2 + l3 sin theta2 = 0.
+    const Vector3d target = ForwardKinematics(leg, Vector3d(t1, std::atan2(l2, l3), 0.5 * M_PI));
+    ExpectIkFails(leg, target, "level with the hip roll axis");
+  }
+}
+
 // ---------------------------------------------------------------------------
 // Passive dynamics: energy conservation.
 

@@ -78,8 +78,12 @@ bool InverseKinematics(const LegModel& leg, const Vector3d& foot_H, Vector3d* th
   const double px = foot_H.x(), py = foot_H.y(), pz = foot_H.z();
   // In the link-1 frame the foot is [u_x, -l1, u_z]; |(p_y, p_z)|^2 = l1^2 + u_z^2.
   const double yz2 = py * py + pz * pz;
-  if (yz2 < l1 * l1) return fail("out of reach: y^2 + z^2 < l1^2 (inside the hip link's circle)");
-  const double uz = -std::sqrt(yz2 - l1 * l1);
+  // On the circle up to round-off (u_z = 0, e.g. FK of such a pose) is the
+  // singular pose below, not out of reach; the tolerance is kReachRoundOff's.
+  if (yz2 < l1 * l1 * (1.0 - 1e-12)) {
+    return fail("out of reach: y^2 + z^2 < l1^2 (inside the hip link's circle)");
+  }
+  const double uz = -std::sqrt(std::max(yz2 - l1 * l1, 0.0));
   const double ux = px;
   const double r2 = ux * ux + uz * uz;
   double c3 = (r2 - l2 * l2 - l3 * l3) / (2.0 * l2 * l3);
