@@ -22,7 +22,8 @@ namespace {
 struct SimulateArgs {
   std::string scenario_file;  // empty: a built-in paper scenario
   std::string paper = "free";
-  std::string out;  // empty: derived from the scenario
+  bool paper_given = false;  // --paper on the command line
+  std::string out;           // empty: derived from the scenario
   bool force = false;
   bool no_plots = false;
   std::optional<double> duration_s, dt_s, record_interval_s;
@@ -76,7 +77,7 @@ void PrintSummary(const sim::Scenario& s, const sim::SimulationResult& r,
 }
 
 void RunSimulate(const SimulateArgs& a) {
-  if (!a.scenario_file.empty() && a.paper != "free") {
+  if (!a.scenario_file.empty() && a.paper_given) {
     throw io::InputError("", "--paper",
                          "selects a built-in scenario; it cannot be combined with "
                          "a scenario file");
@@ -147,7 +148,11 @@ void RegisterSimulateCommand(CLI::App& app) {
   cmd->add_option("--record-interval", args->record_interval_s,
                   "spacing of recorded samples in s, 0 = every step (default: the scenario's "
                   "integration.record_interval_s, 0)");
-  cmd->callback([args] { RunSimulate(*args); });
+  CLI::Option* paper = cmd->get_option("--paper");
+  cmd->callback([args, paper] {
+    args->paper_given = paper->count() > 0;
+    RunSimulate(*args);
+  });
 }
 
 }  // namespace vic::cli

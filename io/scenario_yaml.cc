@@ -19,7 +19,14 @@ using sim::ForceFeedback;
 // resolved beside the including file; otherwise it is read inline.
 template <typename Read, typename Load>
 auto ReadInlineOrPath(const YamlNode& node, Read read_inline, Load load_file) {
-  if (node.IsScalar()) return load_file(ResolveIncludePath(node.file(), node.String()));
+  if (node.IsScalar()) {
+    const std::string path = ResolveIncludePath(node.file(), node.String());
+    // Said here, so that the message names the field that refers to it.
+    if (!std::filesystem::exists(path)) {
+      node.Fail("no such file " + path + " (a relative path is taken from this file's directory)");
+    }
+    return load_file(path);
+  }
   return read_inline(node);
 }
 

@@ -325,6 +325,20 @@ TEST(CliSimulate, DivergedRunWritesWhatItHasAndExitsTwo) {
   EXPECT_TRUE(fs::exists(dir / "u_position.png"));
 }
 
+TEST(CliSimulate, PaperOptionOnlyWithoutAFile) {
+  TempDir dir("paper_option");
+  WriteText(dir / "short.yaml", ShortScenario());
+  ExpectFailure(Vic("simulate short.yaml --paper free --no-plots", dir.str()),
+                {"--paper", "cannot be combined"}, "--paper with a file");
+  EXPECT_EQ(dir.Files(), std::vector<std::string>{"short.yaml"});
+  const Result r = Vic("simulate --paper stance-force --no-plots --duration 0.3", dir.str());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string csv = ReadText(dir / "paper_stance_force.csv");
+  EXPECT_NE(csv.find(sim::PaperScenario(true).name), std::string::npos);
+  // The stance force is on from the first stance sample (t >= Ts = 0.25 s).
+  EXPECT_NE(csv.find(",0,0,0.3,"), std::string::npos);
+}
+
 TEST(CliSimulate, DefaultIsThePaperFreeScenario) {
   TempDir dir("default");
   const Result r = Vic("simulate --no-plots --duration 0.01", dir.str());

@@ -458,7 +458,8 @@ TEST(ScenarioYaml, ErrorsInAnIncludedFileNameThatFile) {
                    {dir / "leg.yaml", "links.calf.mass_kg", "> 0 in kg"}, "bad included leg");
   WriteText(dir / "run.yaml", "leg: missing.yaml\ngait: " + kData + "paper_gait.yaml\n");
   ExpectInputError([&] { LoadScenarioYaml(dir / "run.yaml"); },
-                   {dir / "missing.yaml", "no such file"}, "missing included leg");
+                   {dir / "run.yaml", "leg:", dir / "missing.yaml", "no such file"},
+                   "missing included leg");
 }
 
 const std::string kScenarioHead =
