@@ -92,6 +92,8 @@ bool OperationalSpace(const LegModel& leg, const Vector3d& theta, const Vector3d
                       OperationalSpaceTerms* out, std::string* error);
 
 /// Mdot_e = d/dt M_e along the motion, in kg/s (for Theorem 1 of SPEC 6).
+/// J must be regular at theta (check with OperationalSpace or
+/// InverseKinematics first): at a singular pose the result is not finite.
 Matrix3d OperationalInertiaRate(const LegModel& leg, const Vector3d& theta,
                                 const Vector3d& thetad);
 

@@ -127,9 +127,14 @@ class ClosedLoop {
     return GroundAt(t_phase).height_m - ToDouble(foot[2]);
   }
 
+  /// The ground under the foot at time t: entry k holds from the middle of
+  /// cycle k's swing to the middle of the next swing (the foot is in the air
+  /// when the terrain changes), entry 0 from t = 0; the list repeats.
   const GroundCycle& GroundAt(double t_phase) const {
     const auto& list = s_.environment.ground;
-    const long cycle = static_cast<long>(std::floor(t_phase / s_.gait.period_s));
+    const double period = s_.gait.period_s;
+    const long cycle =
+        std::max(0L, static_cast<long>(std::floor((t_phase - 0.5 * s_.gait.swing_s) / period)));
     const long n = static_cast<long>(list.size());
     return list[static_cast<size_t>(((cycle % n) + n) % n)];
   }
@@ -393,9 +398,14 @@ RunFailure RunClosedLoop(const Scenario& s, const ImpedanceScheduleT<T>& schedul
     } else if (continuous) {
       loop.DrawNoise();
     }
-    double h = std::min(dt, t_end - t);
-    h = std::min(h, next_switch - t);
-    if (!continuous) h = std::min(h, next_tick - t);
+    // The step ends on the first event within dt; t_next is then that
+    // event's time exactly, so round-off of t += h never accumulates across
+    // events (and never produces a sliver step just before one).
+    double t_next = t + dt;
+    if (t_end < t_next) t_next = t_end;
+    if (next_switch < t_next) t_next = next_switch;
+    if (!continuous && next_tick < t_next) t_next = next_tick;
+    double h = t_next - t;
     const double t_phase = t + 0.5 * h;
     if (inputs_valid && inputs.t == t && loop.SamePhase(inputs.t_phase, t_phase)) {
       inputs.t_phase = t_phase;
@@ -435,11 +445,12 @@ RunFailure RunClosedLoop(const Scenario& s, const ImpedanceScheduleT<T>& schedul
         const double h_event = hi * h;
         if (h_event > min_event_step && h - h_event > min_event_step) {
           h = h_event;
+          t_next = t + h;
           loop.Step(t, h, x, k1, &x_next, &inputs);
         }
       }
     }
-    t += h;
+    t = t_next;
     x = x_next;
     bool finite = true;
     double worst_speed = 0.0;

@@ -23,7 +23,9 @@ enum class EnvironmentKind {
 };
 
 /// Ground of one gait cycle; a list of them repeats cycle after cycle
-/// (terrain of inconsistent stiffness and height).
+/// (terrain of inconsistent stiffness and height). Entry k is under the foot
+/// from the middle of cycle k's swing to the middle of the next swing, so the
+/// terrain never changes under a planted foot.
 struct GroundCycle {
   double stiffness_N_per_m = 2000.0;
   double height_m = -0.482;  ///< z_g in frame H
