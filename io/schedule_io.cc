@@ -151,13 +151,18 @@ std::string Trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
-std::vector<std::string> SplitCommas(const std::string& line) {
-  std::vector<std::string> out;
-  std::string field;
-  std::istringstream in(line);
-  while (std::getline(in, field, ',')) out.push_back(Trim(field));
-  if (!line.empty() && line.back() == ',') out.push_back("");
-  return out;
+// Splits a line at commas into `out` (reused across lines: a 4000-row table
+// is parsed without a stream per line), each field trimmed.
+void SplitCommas(const std::string& line, std::vector<std::string>* out) {
+  out->clear();
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', begin);
+    out->push_back(
+        Trim(line.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin)));
+    if (comma == std::string::npos) break;
+    begin = comma + 1;
+  }
 }
 
 bool ParseNumber(const std::string& s, double* out) {
@@ -246,14 +251,21 @@ GainTableFile ParseGainTableCsv(const std::string& text, const std::string& file
   int time_column = -1;
   bool present[3][3][3] = {};
   std::vector<int> row_lines;
+  std::vector<std::string> fields;
 
-  std::istringstream in(text);
-  std::string raw;
   int line_no = 0;
   GainTable& table = out.table;
-  while (std::getline(in, raw)) {
+  const std::size_t lines = std::count(text.begin(), text.end(), '\n') + 1;
+  table.time_s.reserve(lines);
+  table.H.reserve(lines);
+  table.D.reserve(lines);
+  table.K.reserve(lines);
+  for (std::size_t begin = 0; begin < text.size();) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    const std::string line = Trim(text.substr(begin, end - begin));
+    begin = end + 1;
     ++line_no;
-    const std::string line = Trim(raw);
     if (line.empty()) continue;
     if (line[0] == '#') {
       const std::string body = Trim(line.substr(1));
@@ -277,7 +289,7 @@ GainTableFile ParseGainTableCsv(const std::string& text, const std::string& file
     }
     if (names.empty()) {
       // The header row names the columns.
-      names = SplitCommas(line);
+      SplitCommas(line, &names);
       columns.resize(names.size());
       std::map<std::string, int> seen;
       for (std::size_t c = 0; c < names.size(); ++c) {
@@ -327,7 +339,7 @@ GainTableFile ParseGainTableCsv(const std::string& text, const std::string& file
       continue;
     }
     // A data row.
-    const std::vector<std::string> fields = SplitCommas(line);
+    SplitCommas(line, &fields);
     if (fields.size() != names.size()) {
       throw InputError(file, Location(line_no),
                        "expected " + std::to_string(names.size()) +

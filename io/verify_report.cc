@@ -83,8 +83,8 @@ std::string FormatVerifyReport(const VerifyInputs& in,
       << (t.closing_row_dropped ? " (closing row at t0 + period dropped)" : "") << ", period "
       << Num(t.period_s, "%.6g") << " s" << (t.period_from_header ? " (header)" : " (time span)")
       << ", alpha " << (t.alpha_from_header ? "from the header" : "from --alpha") << "\n";
-    o << "  fit: " << t.harmonics << " harmonics (at most " << t.harmonic_cap
-      << " allowed by the rows); residual at the rows, RMS / max:";
+    o << "  fit: " << t.harmonics << (t.harmonics == 1 ? " harmonic" : " harmonics") << " (at most "
+      << t.harmonic_cap << " allowed by the rows); residual at the rows, RMS / max:";
     const char* names[3] = {"H", "D", "K"};
     const char* units[3] = {"kg", "N s/m", "N/m"};
     for (int j = 0; j < 3; ++j) {

@@ -18,6 +18,9 @@ constexpr double kRankRelTol = 1e-10;
 // period" (the closing row belongs to the reader, not to the table).
 constexpr double kPeriodEndRelTol = 1e-12;
 
+// The first try of the automatic harmonic choice (see FitGainTable).
+constexpr int kFirstStageHarmonics = 8;
+
 constexpr int kEntries = 6;  // distinct entries of a symmetric 3x3: 00 11 22 01 02 12
 const int kRow[kEntries] = {0, 1, 2, 0, 0, 1};
 const int kCol[kEntries] = {0, 1, 2, 1, 2, 2};
@@ -102,46 +105,65 @@ bool FitGainTable(const GainTable& table, const GainTableFitOptions& options, Ga
   const double w = 2.0 * M_PI / table.period_s;
   // 2N + 1 unknowns need at least as many rows.
   const int requested = options.harmonics >= 0 ? options.harmonics : options.max_harmonics;
-  int cap = std::min(requested, (n - 1) / 2);
-  const int m = 2 * cap + 1;
+  const int row_cap = std::min(requested, (n - 1) / 2);
 
-  // Design matrix, columns ordered by harmonic so that the leading 2N + 1
-  // columns are the N-harmonic model: [1, cos w t, sin w t, cos 2 w t, ...].
-  Eigen::MatrixXd A(n, m);
   Eigen::MatrixXd Y(n, 3 * kEntries);
   const std::vector<Matrix3d>* mats[3] = {&table.H, &table.D, &table.K};
   for (int i = 0; i < n; ++i) {
-    const double t = table.time_s[i];
-    A(i, 0) = 1.0;
-    for (int k = 1; k <= cap; ++k) {
-      A(i, 2 * k - 1) = std::cos(k * w * t);
-      A(i, 2 * k) = std::sin(k * w * t);
-    }
     for (int j = 0; j < 3; ++j) {
       for (int e = 0; e < kEntries; ++e) Y(i, j * kEntries + e) = (*mats[j])[i](kRow[e], kCol[e]);
     }
   }
-  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(A);
-  const Eigen::MatrixXd QtY = qr.householderQ().adjoint() * Y;
-  const Eigen::MatrixXd& QR = qr.matrixQR();
-  const double r_max = QR.diagonal().cwiseAbs().maxCoeff();
-  for (int k = 1; k <= cap; ++k) {
-    if (std::abs(QR(2 * k - 1, 2 * k - 1)) < kRankRelTol * r_max ||
-        std::abs(QR(2 * k, 2 * k)) < kRankRelTol * r_max) {
-      cap = k - 1;
-      break;
-    }
-  }
-
   std::array<double, 3> scale{};
   for (int j = 0; j < 3; ++j) {
     scale[j] = Y.middleCols(j * kEntries, kEntries).cwiseAbs().maxCoeff();
   }
-  // The N-harmonic least-squares residual is the tail of Q^T y below row
-  // 2N + 1 (exact, no cancellation): pick the smallest N within tolerance.
-  int chosen = cap;
-  if (options.harmonics < 0) {
-    for (int N = 0; N <= cap; ++N) {
+
+  // The automatic choice tries a small factorisation first (the QR costs
+  // rows x (2N + 1)^2) and the full cap only when that does not fit.
+  std::vector<int> stages = {row_cap};
+  if (options.harmonics < 0 && row_cap > kFirstStageHarmonics) {
+    stages = {kFirstStageHarmonics, row_cap};
+  }
+  Eigen::MatrixXd A, QtY;
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr;
+  int cap = 0, chosen = 0, harmonic_cap = row_cap;
+  for (std::size_t stage = 0; stage < stages.size(); ++stage) {
+    cap = stages[stage];
+    // Design matrix, columns ordered by harmonic so that the leading 2N + 1
+    // columns are the N-harmonic model: [1, cos w t, sin w t, cos 2 w t, ...].
+    A.resize(n, 2 * cap + 1);
+    for (int i = 0; i < n; ++i) {
+      const double t = table.time_s[i];
+      A(i, 0) = 1.0;
+      for (int k = 1; k <= cap; ++k) {
+        A(i, 2 * k - 1) = std::cos(k * w * t);
+        A(i, 2 * k) = std::sin(k * w * t);
+      }
+    }
+    qr.compute(A);
+    // Applied reflector by reflector (a product with householderQ() would
+    // form the rows x rows matrix Q).
+    QtY = Y;
+    QtY.applyOnTheLeft(qr.householderQ().adjoint());
+    const Eigen::MatrixXd& QR = qr.matrixQR();
+    const double r_max = QR.diagonal().cwiseAbs().maxCoeff();
+    for (int k = 1; k <= cap; ++k) {
+      if (std::abs(QR(2 * k - 1, 2 * k - 1)) < kRankRelTol * r_max ||
+          std::abs(QR(2 * k, 2 * k)) < kRankRelTol * r_max) {
+        cap = k - 1;
+        harmonic_cap = cap;
+        break;
+      }
+    }
+    if (options.harmonics >= 0) {
+      chosen = std::min(options.harmonics, cap);
+      break;
+    }
+    // The N-harmonic least-squares residual is the tail of Q^T y below row
+    // 2N + 1 (exact, no cancellation): pick the smallest N within tolerance.
+    bool found = false;
+    for (int N = 0; N <= cap && !found; ++N) {
       bool ok = true;
       for (int j = 0; j < 3 && ok; ++j) {
         const double rss =
@@ -150,19 +172,21 @@ bool FitGainTable(const GainTable& table, const GainTableFitOptions& options, Ga
       }
       if (ok) {
         chosen = N;
-        break;
+        found = true;
       }
     }
-  } else {
-    chosen = std::min(options.harmonics, cap);
+    if (!found) chosen = cap;
+    // A stage that lost rank below its cap cannot do better with more columns.
+    if (found || cap < stages[stage]) break;
   }
+  const Eigen::MatrixXd& QR = qr.matrixQR();
   const int mc = 2 * chosen + 1;
   const Eigen::MatrixXd coeff =
       QR.topLeftCorner(mc, mc).triangularView<Eigen::Upper>().solve(QtY.topRows(mc));
 
   GainTableFit fit;
   fit.harmonics = chosen;
-  fit.harmonic_cap = cap;
+  fit.harmonic_cap = harmonic_cap;
   ImpedanceSchedule& s = fit.schedule;
   s.omega_rad_per_s = w;
   s.alpha = table.alpha;

@@ -56,7 +56,9 @@ struct FitResidual {
 struct GainTableFit {
   ImpedanceSchedule schedule;  ///< w = 2 pi / period, alpha from the table
   int harmonics = 0;
-  int harmonic_cap = 0;                 ///< the most harmonics the rows and conditioning allowed
+  /// The most harmonics the fit allows: min(max_harmonics or the forced
+  /// count, (rows - 1)/2), lower where the design matrix loses rank.
+  int harmonic_cap = 0;
   std::array<FitResidual, 3> residual;  ///< H, D, K
   bool tolerance_met = false;           ///< every matrix's RMS within relative_tolerance * scale
 };

@@ -1,5 +1,7 @@
 #include "vic/stability_conditions.h"
 
+#include <Eigen/LU>
+#include <cmath>
 #include <sstream>
 
 #include "vic/leg_dynamics.h"
@@ -131,14 +133,25 @@ bool ComputeTrajectoryProfile(const LegModel& leg, const CycloidGait& gait, doub
       return false;
     };
     if (!InverseKinematics(leg, g.position_H, &theta, &why)) return fail(why);
-    OperationalSpaceTerms terms;
-    // M_e does not depend on the joint rates; J^-1 qd_ed is formed below.
-    if (!OperationalSpace(leg, theta, Vector3d::Zero(), &terms, &why)) return fail(why);
-    const Eigen::SelfAdjointEigenSolver<Matrix3d> eig(terms.Me, Eigen::EigenvaluesOnly);
+    // M_e = J^-T M J^-1 (SPEC 2 [7]); formed here rather than through
+    // OperationalSpace(), whose C_e (a second pass of automatic
+    // differentiation) these checks do not use. IK has already refused
+    // near-singular poses; the determinant test repeats OperationalSpace's.
+    const Matrix3d J = FootJacobian(leg, theta);
+    const double l2 = leg.length_m[1], l3 = leg.length_m[2];
+    if (std::abs(J.determinant()) < kSingularDetRelTol * l2 * l3 * (l2 + l3)) {
+      return fail("the foot Jacobian is singular");
+    }
+    const Eigen::PartialPivLU<Matrix3d> lu(J);
+    const Matrix3d Jinv = lu.inverse();
+    Matrix3d Me = Jinv.transpose() * JointInertia(leg, theta) * Jinv;
+    Me = 0.5 * (Me + Me.transpose()).eval();
+    Eigen::SelfAdjointEigenSolver<Matrix3d> eig;
+    eig.computeDirect(Me, Eigen::EigenvaluesOnly);
     out->me_min_kg[j] = eig.eigenvalues()(0);
     out->me_max_kg[j] = eig.eigenvalues()(2);
-    // thetad_d = J^-1 qd_ed (J is invertible: OperationalSpace checked it).
-    const Vector3d thetad = FootJacobian(leg, theta).partialPivLu().solve(g.velocity_H);
+    // thetad_d = J^-1 qd_ed.
+    const Vector3d thetad = Jinv * g.velocity_H;
     out->me_rate[j] = OperationalInertiaRate(leg, theta, thetad);
   }
   return true;

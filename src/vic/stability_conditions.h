@@ -328,10 +328,11 @@ T SmallestEigenvalue(const Mat3<T>& S) {
     return S(i, i);
   }
   Eigen::SelfAdjointEigenSolver<Matrix3d> eig;
-  eig.computeDirect(S0);  // eigenvalues ascending
   if constexpr (std::is_same_v<T, double>) {
+    eig.computeDirect(S0, Eigen::EigenvaluesOnly);  // ascending
     return eig.eigenvalues()(0);
   } else {
+    eig.computeDirect(S0);
     const Vector3d v = eig.eigenvectors().col(0);
     T out(0.0);
     for (int i = 0; i < 3; ++i) {
