@@ -459,6 +459,22 @@ TEST(Certifier, PaperTable1Verdicts) {
   EXPECT_EQ(t1.verdict, Verdict::kSampledOk);
   EXPECT_EQ(t1.samples, 1001);
   EXPECT_EQ(OverallVerdict({lower, upper, t1}), Verdict::kViolated);
+
+  // The plotted margin curves: the certified bound and the sampled worst
+  // margins bound them from below, and C4p's curve crosses zero.
+  std::vector<double> t, m;
+  const ConditionResult c2 = CertifyCondition(s, ConditionId::kC2, o);
+  MarginCurve(s, nullptr, Matrix3d::Identity(), c2, 1000, &t, &m);
+  ASSERT_EQ(t.size(), 1001u);
+  EXPECT_DOUBLE_EQ(t.back(), 4.0);
+  EXPECT_GE(*std::min_element(m.begin(), m.end()), c2.margin_lower_bound);
+  MarginCurve(s, nullptr, Matrix3d::Identity(), c4p, 1000, &t, &m);
+  EXPECT_LT(*std::min_element(m.begin(), m.end()), 0.0);
+  EXPECT_GT(*std::max_element(m.begin(), m.end()), 0.0);
+  MarginCurve(s, &p, Matrix3d::Identity(), lower, 1000, &t, &m);
+  EXPECT_LE(t.size(), 1001u);
+  EXPECT_GE(*std::min_element(m.begin(), m.end()), lower.worst_margin);
+  EXPECT_LT(*std::max_element(m.begin(), m.end()), 0.0);
 }
 
 TEST(Certifier, C4pFailsForEveryPeriodicSchedule) {

@@ -10,6 +10,7 @@
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <random>
 #include <string>
@@ -235,6 +236,13 @@ TEST(StabilityConditions, Assumption3AndTheorem1Matrices) {
   Assumption3Margins(Vector3d(0.2, 0.3, 0.25).asDiagonal(), 0.13, 0.64, 0.01, &lower, &upper);
   EXPECT_DOUBLE_EQ(lower, 0.2 - 0.13 - 0.01);
   EXPECT_DOUBLE_EQ(upper, 0.64 - 0.3 - 0.01);
+  // A full H: the same margins from its eigenvalues.
+  const Matrix3d Q = Eigen::AngleAxisd(0.9, Vector3d(1, -2, 2).normalized()).toRotationMatrix();
+  double full_lower = 0, full_upper = 0;
+  Assumption3Margins(Q * Vector3d(0.2, 0.3, 0.25).asDiagonal() * Q.transpose(), 0.13, 0.64, 0.01,
+                     &full_lower, &full_upper);
+  EXPECT_NEAR(full_lower, lower, 1e-15);
+  EXPECT_NEAR(full_upper, upper, 1e-15);
   Matrix3d Md;
   Md << 1, 2, 0, 2, -3, 1, 0, 1, 4;
   const Matrix3d X = 0.01 * Matrix3d::Identity();
