@@ -284,6 +284,12 @@ TEST(StabilityConditions, ProfileMatchesFiniteDifferenceOfInertia) {
   };
   TrajectoryProfile p;
   ASSERT_TRUE(ComputeTrajectoryProfile(leg, gait, 1e-3, &p, nullptr));
+  // The sampled eigenvalues are those of OperationalSpace()'s M_e.
+  for (int j : {0, 125, 400, 999}) {
+    const Eigen::SelfAdjointEigenSolver<Matrix3d> e(me_at(j * p.step_s), Eigen::EigenvaluesOnly);
+    EXPECT_NEAR(p.me_min_kg[j], e.eigenvalues()(0), 1e-12);
+    EXPECT_NEAR(p.me_max_kg[j], e.eigenvalues()(2), 1e-12);
+  }
   const double t = 0.125, h = 1e-5;
   const Matrix3d fd = (me_at(t + h) - me_at(t - h)) / (2.0 * h);
   EXPECT_LE((p.me_rate[125] - fd).norm(), 1e-5 * (1.0 + fd.norm()));
