@@ -62,7 +62,8 @@ void WritePlotPng(const std::string& path, const std::string& title,
      << " enhanced font 'Sans,10'\n"
      << "set output " << Quote(png_tmp) << "\n"
      << "set grid\nset key outside right top\nset datafile missing 'NaN'\n"
-     << "set multiplot layout " << panels.size() << ",1 title " << Quote(title) << "\n";
+     << "set multiplot layout " << panels.size() << ",1 title " << Quote(title)
+     << " noenhanced\n";  // figure titles carry file names: no subscripts
   int index = 0;
   for (const PlotPanel& panel : panels) {
     gp << "set title " << Quote(panel.title) << "\nset xlabel " << Quote(panel.xlabel)
