@@ -23,6 +23,7 @@
 #include "vic/io/simulation_plots.h"
 #include "vic/leg_model.h"
 #include "vic/sim/simulator.h"
+#include "test_support.h"
 
 namespace vic {
 namespace {
@@ -32,38 +33,9 @@ namespace fs = std::filesystem;
 const std::string kVic = std::string(VIC_BINARY_DIR) + "/vic";
 const std::string kData = std::string(VIC_SOURCE_DIR) + "/data/";
 
-class TempDir {
- public:
-  explicit TempDir(const std::string& name)
-      : path_(fs::temp_directory_path() /
-              ("vic_cli_test_" + std::to_string(::getpid()) + "_" + name)) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  std::string operator/(const std::string& file) const { return (path_ / file).string(); }
-  std::string str() const { return path_.string(); }
-  std::vector<std::string> Files() const {
-    std::vector<std::string> out;
-    for (const auto& e : fs::directory_iterator(path_)) out.push_back(e.path().filename().string());
-    std::sort(out.begin(), out.end());
-    return out;
-  }
-
- private:
-  fs::path path_;
-};
-
-void WriteText(const std::string& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-}
-
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using vic::testing::ReadText;
+using vic::testing::TempDir;
+using vic::testing::WriteText;
 
 struct Result {
   int code = -1;

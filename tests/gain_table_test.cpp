@@ -16,6 +16,7 @@
 #include "vic/certifier.h"
 #include "vic/io/schedule_io.h"
 #include "vic/schedule.h"
+#include "test_support.h"
 
 namespace vic {
 namespace {
@@ -25,14 +26,7 @@ namespace {
 // are near-orthogonal), so ~1e3 eps times the largest coefficient.
 constexpr double kRecoverRelTol = 1e-11;
 
-Matrix3d RandomSymmetric(std::mt19937* rng, double scale) {
-  std::uniform_real_distribution<double> u(-scale, scale);
-  Matrix3d A;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = i; j < 3; ++j) A(i, j) = A(j, i) = u(*rng);
-  }
-  return A;
-}
+using vic::testing::RandomSymmetric;
 
 ImpedanceSchedule RandomSchedule(unsigned seed, int N, double period_s) {
   std::mt19937 rng(seed);

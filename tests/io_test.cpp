@@ -25,6 +25,7 @@
 #include "vic/io/yaml_util.h"
 #include "vic/leg_dynamics.h"
 #include "vic/sim/scenario.h"
+#include "test_support.h"
 
 namespace vic::io {
 namespace {
@@ -33,37 +34,9 @@ namespace fs = std::filesystem;
 
 const std::string kData = std::string(VIC_SOURCE_DIR) + "/data/";
 
-// A fresh empty directory per test, removed at the end.
-class TempDir {
- public:
-  explicit TempDir(const std::string& name)
-      : path_(fs::temp_directory_path() /
-              ("vic_io_test_" + std::to_string(::getpid()) + "_" + name)) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  std::string operator/(const std::string& file) const { return (path_ / file).string(); }
-  std::vector<std::string> Files() const {
-    std::vector<std::string> out;
-    for (const auto& e : fs::directory_iterator(path_)) out.push_back(e.path().filename().string());
-    return out;
-  }
-
- private:
-  fs::path path_;
-};
-
-void WriteText(const std::string& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-}
-
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using vic::testing::ReadText;
+using vic::testing::TempDir;
+using vic::testing::WriteText;
 
 // Runs `load` and expects an InputError whose message contains every one
 // of `words` (the file, the field path, what was expected).

@@ -4,6 +4,7 @@
 // the validity check and the cast to ceres::Jet.
 
 #include "vic/schedule.h"
+#include "test_support.h"
 
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
@@ -43,13 +44,7 @@ double SpectralNorm(const Matrix3d& A) {
       .maxCoeff();
 }
 
-Matrix3d RandomSymmetric(std::mt19937* rng, double scale) {
-  std::uniform_real_distribution<double> u(-scale, scale);
-  Matrix3d A;
-  for (int i = 0; i < 3; ++i)
-    for (int j = i; j < 3; ++j) A(i, j) = A(j, i) = u(*rng);
-  return A;
-}
+using vic::testing::RandomSymmetric;
 
 // A full (non-diagonal) series of `harmonics` terms whose sizes fall off as
 // 1/k, so that no one harmonic dominates every derivative order.

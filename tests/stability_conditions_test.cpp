@@ -19,6 +19,7 @@
 #include "vic/leg_dynamics.h"
 #include "vic/leg_model.h"
 #include "vic/schedule.h"
+#include "test_support.h"
 
 namespace vic {
 namespace {
@@ -27,14 +28,7 @@ namespace {
 // orders: a few hundred roundings of entries of size O(1), relative.
 constexpr double kSumOrderRelTol = 1e-12;
 
-Matrix3d RandomSymmetric(std::mt19937* rng, double scale) {
-  std::uniform_real_distribution<double> u(-scale, scale);
-  Matrix3d A;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = i; j < 3; ++j) A(i, j) = A(j, i) = u(*rng);
-  }
-  return A;
-}
+using vic::testing::RandomSymmetric;
 
 FourierMatrixSeries<double> RandomSeries(std::mt19937* rng, int n, double c0, double amp) {
   FourierMatrixSeries<double> a;
