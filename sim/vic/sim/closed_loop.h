@@ -390,6 +390,10 @@ RunFailure RunClosedLoop(const Scenario& s, const ImpedanceScheduleT<T>& schedul
     if (t >= t_end - time_tol) break;
     while (next_switch <= t + time_tol) next_switch = gait.NextPhaseSwitch(next_switch);
     if (!continuous && t >= next_tick - time_tol) {
+      // The tick's exact time: the round-off t accumulates over many steps
+      // must not move a tick that falls on a gait phase switch (touch-down
+      // at 0.25 s = tick 125 at 500 Hz) to the other phase's law.
+      t = next_tick;
       DynamicsTerms<T> plant;
       EvaluateDynamics(s.plant, x.theta, x.thetad, &plant);
       loop.ControlUpdate(t, Tc, x, loop.ContactForce(t + 0.5 * dt, plant), &x.z, tick == 0);
