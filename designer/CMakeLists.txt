@@ -1,1 +1,16 @@
-# designer targets
+# The designer (SPEC 10): search, acceptance and the designed schedule.
+# No file formats here: they are read and written in io/.
+add_library(vic_designer
+  design_problem.cc
+  schedule_family.cc
+  design_constraints.cc
+  thread_pool.cc
+  objective.cc
+  search.cc
+  acceptance.cc
+  designer.cc
+)
+target_include_directories(vic_designer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vic_designer
+  PUBLIC vic_sim vic_core Threads::Threads
+  PRIVATE NLopt::nlopt Ceres::ceres vic_warnings)

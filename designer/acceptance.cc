@@ -1,0 +1,93 @@
+#include "vic/designer/acceptance.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "vic/designer/design_constraints.h"
+
+namespace vic::design {
+
+CertifierOptions AcceptanceCertifierOptions(const DesignProblem& problem) {
+  CertifierOptions o = problem.acceptance.certifier;
+  o.eps = problem.eps;
+  o.trajectory_step_s = problem.trajectory_step_s;
+  return o;
+}
+
+std::vector<Matrix3d> ObserverGains(const DesignProblem& problem) {
+  std::vector<Matrix3d> out;
+  for (const DesignScenario& d : problem.scenarios) {
+    if (d.scenario.controller.force_feedback != sim::ForceFeedback::kObserver) continue;
+    const Matrix3d& X = d.scenario.controller.observer_gain_X;
+    bool seen = false;
+    for (const Matrix3d& y : out) seen = seen || y == X;
+    if (!seen) out.push_back(X);
+  }
+  return out;
+}
+
+std::string DescribeFailure(const ConditionResult& r) {
+  std::ostringstream m;
+  m.precision(4);
+  m << ConditionName(r.id) << " (" << ConditionFormula(r.id) << ") " << VerdictName(r.verdict)
+    << ": worst margin " << r.worst_margin << " " << ConditionUnit(r.id) << " at t = "
+    << r.worst_margin_time_s << " s";
+  if (r.has_witness && r.method == CheckMethod::kWeylAdaptive) {
+    m << ", first violation at t = " << r.witness_time_s << " s";
+  }
+  if (!r.violated_intervals.empty()) {
+    double total = 0.0;
+    for (const TimeInterval& i : r.violated_intervals) total += i.end_s - i.begin_s;
+    m << " (violated over " << total << " s of the " << r.horizon_s << " s checked)";
+  } else if (!r.unresolved_intervals.empty()) {
+    m << " (" << r.unresolved_intervals.size() << " intervals left undecided)";
+  }
+  return m.str();
+}
+
+Assessment Assess(const DesignProblem& problem, const ImpedanceSchedule& s,
+                  const TrajectoryProfile& profile, const TrackingObjective& validation,
+                  const std::string& label) {
+  Assessment a;
+  a.label = label;
+  a.schedule = s;
+  std::string why;
+  if (!IsValidSchedule(s, &why)) {
+    a.reasons.push_back("not a valid schedule: " + why);
+    return a;
+  }
+  const CertifierOptions options = AcceptanceCertifierOptions(problem);
+  a.results = CertifySchedule(s, problem.conditions, options);
+  a.results.push_back(CheckAssumption3(s, profile, false, options));
+  a.results.push_back(CheckAssumption3(s, profile, true, options));
+  for (const Matrix3d& X : ObserverGains(problem)) a.results.push_back(CheckTheorem1(X, profile, options));
+  a.overall = OverallVerdict(a.results);
+  a.certified = a.overall == Verdict::kCertified;
+  for (const ConditionResult& r : a.results) {
+    if (r.verdict != Verdict::kCertified && r.verdict != Verdict::kSampledOk) {
+      a.reasons.push_back(DescribeFailure(r));
+    }
+  }
+  const double gait_period = problem.gait.period_s;
+  if (std::abs(s.period_s() - gait_period) > 1e-9 * gait_period) {
+    std::ostringstream m;
+    m << "its period " << s.period_s() << " s is not the gait's " << gait_period
+      << " s: it is not locked to the gait cycle (SPEC 7)";
+    a.reasons.push_back(m.str());
+  }
+  a.validation = validation.Evaluate(s, &a.traces);
+  a.validation_ok = a.validation.ok && a.validation.limit_violation <= 0.0;
+  for (std::size_t i = 0; i < a.validation.runs.size(); ++i) {
+    const ScenarioRun& r = a.validation.runs[i];
+    if (!r.ok) {
+      a.reasons.push_back("validation: scenario '" + validation.scenarios()[i].name +
+                          "' did not complete: " + r.failure);
+    }
+  }
+  for (const std::string& v : validation.DescribeLimitViolations(a.validation)) {
+    a.reasons.push_back("validation: " + v);
+  }
+  return a;
+}
+
+}  // namespace vic::design

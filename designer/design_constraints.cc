@@ -1,0 +1,227 @@
+#include "vic/designer/design_constraints.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include <ceres/jet.h>
+
+#include "vic/designer/autodiff.h"
+
+namespace vic::design {
+namespace {
+
+double Typical(const PositiveRange& r) { return std::sqrt(r.lower * r.upper); }
+
+std::vector<int> Split(int n, int groups) {
+  groups = std::max(1, std::min(groups, n));
+  std::vector<int> begin(groups + 1);
+  for (int g = 0; g <= groups; ++g) begin[g] = static_cast<int>((static_cast<long>(n) * g) / groups);
+  return begin;
+}
+
+}  // namespace
+
+double ConditionScale(const DesignProblem& problem, ConditionId id) {
+  const double H = Typical(problem.bounds.H_kg), D = Typical(problem.bounds.D_N_s_per_m),
+               K = Typical(problem.bounds.K_N_per_m), a = Typical(problem.bounds.alpha_per_s);
+  switch (id) {
+    case ConditionId::kA1H: case ConditionId::kA3Lower: case ConditionId::kA3Upper: return H;
+    case ConditionId::kA1D: case ConditionId::kC3: return D;
+    case ConditionId::kA1K: case ConditionId::kC2: return K;
+    case ConditionId::kC1: return a;
+    default: return a * K;  // C4, C4p: alpha K - ...
+  }
+}
+
+DesignConstraints::DesignConstraints(const DesignProblem& problem, const ScheduleFamily& family,
+                                     const TrajectoryProfile& profile, int samples,
+                                     const ExtraMargins& extra, int groups)
+    : family_(family), profile_(profile), eps_(problem.eps), extra_(extra), samples_(samples) {
+  auto scale_of = [&](ConditionId id) { return ConditionScale(problem, id); };
+  const double period = 2.0 * M_PI / family.omega_rad_per_s();
+  for (int j = 0; j < samples; ++j) times_.push_back(period * j / samples);
+  group_begin_ = Split(samples, groups);
+  profile_group_begin_ = Split(profile.samples(), groups);
+  for (ConditionId id : ScheduleConditions(problem.conditions)) {
+    if (id == ConditionId::kC1) continue;
+    conditions_.push_back(id);
+    for (std::size_t g = 0; g + 1 < group_begin_.size(); ++g) {
+      const double end = group_begin_[g + 1] < samples ? times_[group_begin_[g + 1]] : period;
+      info_.push_back({id, times_[group_begin_[g]], end, scale_of(id)});
+    }
+  }
+  info_.push_back({ConditionId::kC1, 0.0, period, scale_of(ConditionId::kC1)});
+  std::vector<double> profile_times(profile.samples());
+  for (int j = 0; j < profile.samples(); ++j) profile_times[j] = profile.step_s * j;
+  design_table_ = MakeTable(times_, family.omega_rad_per_s(), family.harmonics());
+  profile_table_ = MakeTable(profile_times, family.omega_rad_per_s(), family.harmonics());
+  for (ConditionId id : {ConditionId::kA3Lower, ConditionId::kA3Upper}) {
+    for (std::size_t g = 0; g + 1 < profile_group_begin_.size(); ++g) {
+      info_.push_back({id, profile.step_s * profile_group_begin_[g],
+                       profile.step_s * profile_group_begin_[g + 1], scale_of(id)});
+    }
+  }
+}
+
+DesignConstraints::TrigTable DesignConstraints::MakeTable(const std::vector<double>& times,
+                                                          double omega, int harmonics) {
+  TrigTable t;
+  t.harmonics = harmonics;
+  for (double time : times) {
+    for (int k = 1; k <= harmonics; ++k) {
+      t.c.push_back(std::cos(k * omega * time));
+      t.s.push_back(std::sin(k * omega * time));
+    }
+  }
+  return t;
+}
+
+void DesignConstraints::Evaluate(const double* x, double* g) const {
+  Evaluate<double>(family_.Decode<double>(x), g);
+}
+
+template <typename T>
+void DesignConstraints::Evaluate(const ImpedanceScheduleT<T>& s, T* g) const {
+  const int n_groups = static_cast<int>(group_begin_.size()) - 1;
+  const int n_cond = static_cast<int>(conditions_.size());
+  const int N = design_table_.harmonics;
+  const double w = s.omega_rad_per_s;
+  // The worst (largest) g of each constraint so far, by value.
+  std::vector<double> worst(size(), -std::numeric_limits<double>::infinity());
+  auto keep = [&](int k, const T& value) {
+    if (ScalarValue(value) > worst[k]) {
+      worst[k] = ScalarValue(value);
+      g[k] = value;
+    }
+  };
+  ScheduleState<T> x;
+  for (int gi = 0; gi < n_groups; ++gi) {
+    for (int j = group_begin_[gi]; j < group_begin_[gi + 1]; ++j) {
+      // EvaluateScheduleState() with the table's cos and sin (SPEC 7).
+      x.H = s.H.constant;
+      x.D = s.D.constant;
+      x.K = s.K.constant;
+      x.H_dot.setZero();
+      x.H_ddot.setZero();
+      x.D_dot.setZero();
+      x.K_dot.setZero();
+      for (int k = 0; k < N; ++k) {
+        const double c = design_table_.c[j * N + k], sn = design_table_.s[j * N + k];
+        const double kw = (k + 1) * w;
+        const Mat3<T> h = c * s.H.cos_coeff[k] + sn * s.H.sin_coeff[k];
+        x.H += h;
+        x.H_dot += kw * (c * s.H.sin_coeff[k] - sn * s.H.cos_coeff[k]);
+        x.H_ddot -= (kw * kw) * h;
+        x.D += c * s.D.cos_coeff[k] + sn * s.D.sin_coeff[k];
+        x.D_dot += kw * (c * s.D.sin_coeff[k] - sn * s.D.cos_coeff[k]);
+        x.K += c * s.K.cos_coeff[k] + sn * s.K.sin_coeff[k];
+        x.K_dot += kw * (c * s.K.sin_coeff[k] - sn * s.K.cos_coeff[k]);
+      }
+      for (int ci = 0; ci < n_cond; ++ci) {
+        const ConditionId id = conditions_[ci];
+        const int k = ci * n_groups + gi;
+        const T margin = ConditionMargin(id, x, s.alpha, eps_ + extra_[ExtraMarginIndex(id)]);
+        keep(k, -margin / info_[k].scale);
+      }
+    }
+  }
+  int k = n_cond * n_groups;
+  g[k] = -(s.alpha - T(eps_ + extra_[ExtraMarginIndex(ConditionId::kC1)])) / info_[k].scale;
+  ++k;
+  // Assumption 3 at the profile's times t_j = j T / n (the schedule repeats
+  // every gait period, so one gait period covers the common period):
+  // lambda_min(H) >= lambda_min(M_e) + eps, lambda_max(H) <= lambda_max(M_e) - eps.
+  const int n_pg = static_cast<int>(profile_group_begin_.size()) - 1;
+  const double lower_eps = eps_ + extra_[ExtraMarginIndex(ConditionId::kA3Lower)];
+  const double upper_eps = eps_ + extra_[ExtraMarginIndex(ConditionId::kA3Upper)];
+  const bool diagonal = family_.structure() == MatrixStructure::kDiagonal;
+  for (int gi = 0; gi < n_pg; ++gi) {
+    const int lower_k = k + gi, upper_k = k + n_pg + gi;
+    for (int j = profile_group_begin_[gi]; j < profile_group_begin_[gi + 1]; ++j) {
+      T h_min, h_max;
+      if (diagonal) {
+        Vec3<T> d = s.H.constant.diagonal();
+        for (int q = 0; q < N; ++q) {
+          d += profile_table_.c[j * N + q] * s.H.cos_coeff[q].diagonal() +
+               profile_table_.s[j * N + q] * s.H.sin_coeff[q].diagonal();
+        }
+        int i_min = 0, i_max = 0;
+        for (int i = 1; i < 3; ++i) {
+          if (ScalarValue(d[i]) < ScalarValue(d[i_min])) i_min = i;
+          if (ScalarValue(d[i]) > ScalarValue(d[i_max])) i_max = i;
+        }
+        h_min = d[i_min];
+        h_max = d[i_max];
+      } else {
+        Mat3<T> H = s.H.constant;
+        for (int q = 0; q < N; ++q) {
+          H += profile_table_.c[j * N + q] * s.H.cos_coeff[q] + profile_table_.s[j * N + q] * s.H.sin_coeff[q];
+        }
+        h_min = SmallestEigenvalue<T>(H);
+        h_max = -SmallestEigenvalue<T>(Mat3<T>(-H));
+      }
+      keep(lower_k, -(h_min - T(profile_.me_min_kg[j] + lower_eps)) / info_[lower_k].scale);
+      keep(upper_k, -(T(profile_.me_max_kg[j] - upper_eps) - h_max) / info_[upper_k].scale);
+    }
+  }
+}
+
+template void DesignConstraints::Evaluate<double>(const ImpedanceSchedule&, double*) const;
+template void DesignConstraints::Evaluate<ceres::Jet<double, kJacobianLanes>>(
+    const ImpedanceScheduleT<ceres::Jet<double, kJacobianLanes>>&,
+    ceres::Jet<double, kJacobianLanes>*) const;
+
+double DesignConstraints::MaxViolation(const double* x) const {
+  std::vector<double> g(size());
+  Evaluate(x, g.data());
+  return *std::max_element(g.begin(), g.end());
+}
+
+std::vector<std::string> DesignConstraints::Describe(const double* g, double tolerance) const {
+  struct Summary {
+    ConditionId id;
+    double worst = 0.0;  // in the condition's unit
+    int violated = 0, runs = 0;
+    double begin_s = 0.0, end_s = 0.0;
+  };
+  std::vector<Summary> by_condition;
+  for (int i = 0; i < size(); ++i) {
+    const ConstraintInfo& c = info_[i];
+    auto it = std::find_if(by_condition.begin(), by_condition.end(),
+                           [&](const Summary& s) { return s.id == c.id; });
+    if (it == by_condition.end()) {
+      by_condition.push_back({c.id});
+      it = by_condition.end() - 1;
+    }
+    ++it->runs;
+    if (!(g[i] > tolerance)) continue;
+    if (it->violated == 0) it->begin_s = c.begin_s;
+    ++it->violated;
+    it->end_s = c.end_s;
+    it->worst = std::max(it->worst, g[i] * c.scale);
+  }
+  std::vector<Summary> violated;
+  for (const Summary& s : by_condition) {
+    if (s.violated > 0) violated.push_back(s);
+  }
+  // The most widely violated first: they are the binding ones.
+  std::stable_sort(violated.begin(), violated.end(),
+                   [](const Summary& a, const Summary& b) { return a.violated > b.violated; });
+  std::vector<std::string> out;
+  for (const Summary& s : violated) {
+    std::ostringstream m;
+    m.precision(4);
+    m << ConditionName(s.id) << " (" << ConditionFormula(s.id) << ") falls short of eps";
+    const double extra = extra_[ExtraMarginIndex(s.id)];
+    if (extra > 0.0) m << " + " << extra;
+    m << " by up to " << s.worst << " " << ConditionUnit(s.id) << " (" << s.violated << " of "
+      << s.runs << (s.runs == 1 ? " check" : " runs of samples") << ", t in [" << s.begin_s << ", "
+      << s.end_s << ") s)";
+    out.push_back(m.str());
+  }
+  return out;
+}
+
+}  // namespace vic::design

@@ -1,0 +1,178 @@
+#include "vic/designer/design_problem.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace vic::design {
+namespace {
+
+std::string Num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+bool SameLeg(const LegModel& a, const LegModel& b) {
+  for (int i = 0; i < 3; ++i) {
+    if (a.length_m[i] != b.length_m[i] || a.link[i].mass_kg != b.link[i].mass_kg ||
+        a.link[i].com_m != b.link[i].com_m || a.link[i].inertia_kgm2 != b.link[i].inertia_kgm2 ||
+        a.torque_limit_Nm[i] != b.torque_limit_Nm[i]) {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool SameGait(const GaitParameters& a, const GaitParameters& b) {
+  return a.period_s == b.period_s && a.swing_s == b.swing_s && a.x_start_m == b.x_start_m &&
+         a.x_end_m == b.x_end_m && a.z_stance_m == b.z_stance_m && a.height_m == b.height_m &&
+         a.y_m == b.y_m && a.stance == b.stance;
+}
+
+// SPEC 10: with an exact model, exact (or no) contact, continuous unlimited
+// control and zero initial error, e = 0 for every schedule.
+bool GainsMatter(const sim::Scenario& s) {
+  const sim::ControllerOptions& c = s.controller;
+  bool limited = false;
+  for (double l : s.plant.torque_limit_Nm) limited = limited || std::isfinite(l);
+  return !SameLeg(s.plant, s.controller_model) || c.rate_Hz > 0.0 ||
+         (c.torque_limits && limited) || c.angle_noise_rad > 0.0 || c.rate_noise_rad_per_s > 0.0 ||
+         s.integration.initial_position_error_m.norm() > 0.0 ||
+         s.integration.initial_velocity_error_m_per_s.norm() > 0.0 ||
+         s.environment.kind != sim::EnvironmentKind::kFree;
+}
+
+bool CheckRange(const PositiveRange& r, const char* field, const char* unit, std::string* error) {
+  if (std::isfinite(r.lower) && std::isfinite(r.upper) && r.lower > 0.0 && r.lower <= r.upper) {
+    return true;
+  }
+  if (error) {
+    *error = std::string("bounds.") + field + " = [" + Num(r.lower) + ", " + Num(r.upper) +
+             "], expected 0 < lower <= upper (finite, in " + unit + ")";
+  }
+  return false;
+}
+
+}  // namespace
+
+const char* StructureName(MatrixStructure s) {
+  return s == MatrixStructure::kDiagonal ? "diagonal" : "full";
+}
+
+bool ScenarioLimits::any() const {
+  bool out = std::isfinite(peak_contact_force_N);
+  for (double t : max_torque_Nm) out = out || std::isfinite(t);
+  return out;
+}
+
+bool SearchOptions::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& m) {
+    if (error) *error = "search." + m;
+    return false;
+  };
+  if (global_evaluations < 0) return fail("global_evaluations must be >= 0");
+  if (global_population < 0 || global_population == 1)
+    return fail("global_population must be 0 (automatic) or >= 2");
+  if (local_evaluations < 0) return fail("local_evaluations must be >= 0");
+  if (refinement_iterations < 0) return fail("refinement_iterations must be >= 0");
+  if (threads < 0) return fail("threads must be >= 0 (0 = all cores)");
+  if (!(std::isfinite(design_dt_s) && design_dt_s >= 0.0))
+    return fail("design_dt_s = " + Num(design_dt_s) + ", expected >= 0 s (0 = each scenario's dt)");
+  if (!(std::isfinite(max_seconds) && max_seconds >= 0.0))
+    return fail("max_seconds = " + Num(max_seconds) + ", expected >= 0 s (0 = no limit)");
+  return true;
+}
+
+double DesignProblem::omega_rad_per_s() const { return 2.0 * M_PI / gait.period_s; }
+
+bool DesignProblem::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& m) {
+    if (error) *error = m;
+    return false;
+  };
+  std::string why;
+  if (!leg.IsValid(&why)) return fail("leg: " + why);
+  if (!gait.IsValid(&why)) return fail("gait: " + why);
+  if (family.harmonics < 0 || family.harmonics > 8)
+    return fail("family.harmonics = " + std::to_string(family.harmonics) +
+                ", expected 0 (constant) to 8");
+  if (!CheckRange(bounds.H_kg, "H_kg", "kg", error)) return false;
+  if (!CheckRange(bounds.D_N_s_per_m, "D_N_s_per_m", "N s/m", error)) return false;
+  if (!CheckRange(bounds.K_N_per_m, "K_N_per_m", "N/m", error)) return false;
+  if (!CheckRange(bounds.alpha_per_s, "alpha_per_s", "1/s", error)) return false;
+  if (!(bounds.max_relative_harmonic >= 0.0 && bounds.max_relative_harmonic < 1.0))
+    return fail("bounds.max_relative_harmonic = " + Num(bounds.max_relative_harmonic) +
+                ", expected 0 <= value < 1");
+  if (!(bounds.max_relative_coupling >= 0.0 && bounds.max_relative_coupling < 1.0))
+    return fail("bounds.max_relative_coupling = " + Num(bounds.max_relative_coupling) +
+                ", expected 0 <= value < 1");
+  if (!(std::isfinite(eps) && eps >= 0.0)) return fail("eps = " + Num(eps) + ", expected >= 0");
+  if (conditions != ConditionSet::kRederived)
+    return fail("conditions: only 'rederived' can be designed for; the paper's C4p is a total "
+                "time derivative and fails for every periodic schedule (SPEC 8)");
+  if (design_samples < 8 || design_samples > 100000)
+    return fail("design_samples = " + std::to_string(design_samples) + ", expected 8 to 100000");
+  if (!(std::isfinite(trajectory_step_s) && trajectory_step_s > 0.0 &&
+        trajectory_step_s <= gait.period_s))
+    return fail("trajectory_step_s = " + Num(trajectory_step_s) +
+                ", expected 0 < step <= the gait period");
+  if (!(std::isfinite(weights.force_error_m2_per_N2) && weights.force_error_m2_per_N2 >= 0.0))
+    return fail("weights.force_error_m2_per_N2 must be finite and >= 0");
+  if (!(std::isfinite(weights.effort_m2_per_N2m2) && weights.effort_m2_per_N2m2 >= 0.0))
+    return fail("weights.effort_m2_per_N2m2 must be finite and >= 0");
+  if (!(std::isfinite(weights.continuous_sample_interval_s) &&
+        weights.continuous_sample_interval_s > 0.0))
+    return fail("weights.continuous_sample_interval_s must be > 0 s");
+  for (int i = 0; i < 3; ++i) {
+    if (!(limits.max_torque_Nm[i] > 0.0))
+      return fail("limits.max_torque_Nm[" + std::to_string(i) + "] = " +
+                  Num(limits.max_torque_Nm[i]) + ", expected > 0 N m (or .inf)");
+  }
+  if (!(limits.peak_contact_force_N > 0.0))
+    return fail("limits.peak_contact_force_N = " + Num(limits.peak_contact_force_N) +
+                ", expected > 0 N (or .inf)");
+  if (scenarios.empty()) return fail("scenarios: expected at least one design scenario");
+  double total_weight = 0.0;
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    const DesignScenario& d = scenarios[i];
+    const std::string field = "scenarios[" + std::to_string(i) + "]";
+    if (!d.scenario.IsValid(&why)) return fail(field + ": " + why);
+    if (!(std::isfinite(d.weight) && d.weight >= 0.0))
+      return fail(field + ".weight = " + Num(d.weight) + ", expected >= 0");
+    total_weight += d.weight;
+    if (!SameLeg(d.scenario.plant, leg)) return fail(field + ": its plant is not the problem's leg");
+    if (!SameGait(d.scenario.gait, gait)) return fail(field + ": its gait is not the problem's gait");
+    if (!GainsMatter(d.scenario))
+      return fail(field + " ('" + d.scenario.name +
+                  "'): exact controller model, continuous control without limits or noise, no "
+                  "contact and no initial error: e = 0 for every schedule, so it cannot rank "
+                  "schedules (SPEC 10). Add mass errors, a control rate, torque limits, an "
+                  "initial error or contact.");
+    if (search.design_dt_s > 0.0 && d.scenario.controller.rate_Hz > 0.0 &&
+        1.0 / d.scenario.controller.rate_Hz < search.design_dt_s * (1.0 - 1e-9))
+      return fail("search.design_dt_s = " + Num(search.design_dt_s) + " s is longer than the "
+                  "control period of " + field);
+  }
+  if (!(total_weight > 0.0)) return fail("scenarios: at least one weight must be > 0");
+  if (start) {
+    const StartGains& s = *start;
+    if (!(s.H_kg > 0.0 && s.D_N_s_per_m > 0.0 && s.K_N_per_m > 0.0 && s.alpha_per_s > 0.0 &&
+          std::isfinite(s.H_kg + s.D_N_s_per_m + s.K_N_per_m + s.alpha_per_s)))
+      return fail("start: H_kg, D_N_s_per_m, K_N_per_m and alpha_per_s must be finite and > 0");
+  }
+  if (!search.IsValid(&why)) return fail(why);
+  CertifierOptions certifier = acceptance.certifier;
+  certifier.eps = eps;
+  if (!certifier.IsValid(&why)) return fail("acceptance.certifier: " + why);
+  if (acceptance.max_tightening_rounds < 0 || acceptance.max_tightening_rounds > 10)
+    return fail("acceptance.max_tightening_rounds must be 0 to 10");
+  if (!(std::isfinite(export_rate_Hz) && export_rate_Hz > 0.0))
+    return fail("export_rate_Hz = " + Num(export_rate_Hz) + ", expected > 0 Hz");
+  const double rows = export_rate_Hz * gait.period_s;
+  if (std::abs(rows - std::round(rows)) > 1e-6 * rows || std::round(rows) < 2)
+    return fail("export_rate_Hz = " + Num(export_rate_Hz) + ": rate * gait period (" +
+                Num(gait.period_s) + " s) must be a whole number of rows >= 2");
+  return true;
+}
+
+}  // namespace vic::design

@@ -1,0 +1,210 @@
+#include "vic/designer/designer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "vic/designer/objective.h"
+#include "vic/designer/schedule_family.h"
+#include "vic/designer/thread_pool.h"
+#include "vic/sim/closed_loop.h"
+
+namespace vic::design {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// A condition the certifier rejects gets its margin raised by twice the
+// deficit it found, and by at least this fraction of the condition's
+// typical magnitude (an inconclusive check has no deficit to go by).
+constexpr double kMinimumRaise = 1e-4;
+// The search holds the simulated limits this fraction inside the problem's:
+// its coarser step (design_dt_s, 1 ms by default) measures peaks up to about
+// 0.5 % below what the validation step (0.1 ms) finds.
+constexpr double kDesignLimitMargin = 0.01;
+// A validation run over a limit scales the search's limit by the ratio of
+// the peak the search saw to the one validation found, and by this much
+// more, so that the next round lands inside.
+constexpr double kLimitBackoff = 0.005;
+
+double Seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+FamilyDesign DesignFamily(const DesignProblem& problem, const ScheduleFamilyOptions& options,
+                          const std::vector<ImpedanceSchedule>& start_schedules,
+                          const TrajectoryProfile& profile, ThreadPool* pool,
+                          const TrackingObjective& validation, const ProgressCallback& progress,
+                          const std::string& label) {
+  const Clock::time_point t0 = Clock::now();
+  FamilyDesign d;
+  d.label = label;
+  d.family = options;
+  DesignProblem work = problem;
+  work.family = options;
+  work.limits.peak_contact_force_N *= 1.0 - kDesignLimitMargin;
+  for (double& t : work.limits.max_torque_Nm) t *= 1.0 - kDesignLimitMargin;
+  const ScheduleFamily family(options, problem.bounds, problem.omega_rad_per_s());
+  d.decision_variables = family.size();
+  std::vector<std::vector<double>> starts;
+  for (std::size_t i = 0; i < start_schedules.size(); ++i) {
+    std::vector<double> x;
+    std::string why;
+    if (family.Encode(start_schedules[i], &x, &why)) {
+      starts.push_back(x);
+    } else if (i == 0) {
+      throw std::invalid_argument("start: " + why);
+    }
+  }
+  int samples = problem.design_samples;
+  ExtraMargins extra{};
+  for (int round = 0;; ++round) {
+    const DesignConstraints constraints(work, family, profile, samples, extra);
+    const TrackingObjective objective(work, problem.search.design_dt_s, pool);
+    SearchInput in;
+    in.problem = &work;
+    in.family = &family;
+    in.constraints = &constraints;
+    in.objective = &objective;
+    in.starts = starts;
+    in.global = round == 0;  // later rounds repair the last design locally
+    in.label = round == 0 ? label : label + " (round " + std::to_string(round + 1) + ")";
+    const SearchResult s = RunSearch(in, progress);
+    for (StageReport stage : s.stages) {
+      if (round > 0) stage.stage = "round " + std::to_string(round + 1) + ": " + stage.stage;
+      d.stages.push_back(stage);
+    }
+    d.simulations += s.simulations;
+    if (round == 0) d.start_objective_m = s.start_objective_m;
+    d.design_samples = samples;
+    d.extra_margin = extra;
+    d.design_limits = work.limits;
+    d.x = s.x;
+    if (!s.feasible) {
+      d.feasible = false;
+      d.binding = s.binding;
+      d.assessment.label = label;
+      d.assessment.schedule = s.schedule;
+      d.assessment.reasons = s.binding;
+      break;
+    }
+    d.feasible = true;
+    d.design_objective_m = s.evaluation.objective_m();
+    d.design_evaluation = s.evaluation;
+    d.assessment = Assess(problem, s.schedule, profile, validation, label);
+    if (d.assessment.accepted() || round >= problem.acceptance.max_tightening_rounds) break;
+
+    bool tightened = false, refine_samples = false;
+    for (const ConditionResult& r : d.assessment.results) {
+      const bool passing = r.verdict == Verdict::kCertified || r.verdict == Verdict::kSampledOk;
+      if (passing || r.id == ConditionId::kT1) continue;  // Theorem 1 is the observer's, not ours
+      const double deficit = std::max(0.0, -r.worst_margin);
+      extra[ExtraMarginIndex(r.id)] +=
+          std::max(2.0 * deficit, kMinimumRaise * ConditionScale(problem, r.id));
+      tightened = true;
+      refine_samples = refine_samples || IsScheduleCondition(r.id);
+    }
+    if (refine_samples) samples *= 2;
+    const Evaluation& v = d.assessment.validation;
+    if (!v.ok) break;  // a fine-step run diverged: nothing to tighten
+    // A limit the validation run exceeds: the search's copy shrinks by the
+    // ratio of the search's peak to the validation's.
+    auto tighten = [&](double searched, double validated, double limit, double* design_limit) {
+      if (!(validated > limit)) return;
+      *design_limit = std::min(*design_limit, limit * searched / validated * (1.0 - kLimitBackoff));
+      tightened = true;
+    };
+    for (std::size_t i = 0; i < v.runs.size(); ++i) {
+      const ScenarioRun& searched = s.evaluation.runs[i];
+      const ScenarioRun& validated = v.runs[i];
+      tighten(searched.peak_contact_force_N, validated.peak_contact_force_N,
+              problem.limits.peak_contact_force_N, &work.limits.peak_contact_force_N);
+      for (int j = 0; j < 3; ++j) {
+        tighten(searched.max_torque_Nm[j], validated.max_torque_Nm[j], problem.limits.max_torque_Nm[j],
+                &work.limits.max_torque_Nm[j]);
+      }
+    }
+    if (!tightened) break;
+    ++d.tightening_rounds;
+    starts = {s.x};
+  }
+  d.accepted = d.feasible && d.assessment.accepted();
+  d.seconds = Seconds(t0);
+  return d;
+}
+
+}  // namespace
+
+StartGains DefaultStart(const DesignProblem& problem, const TrajectoryProfile& profile) {
+  double lo = 0.0, hi = std::numeric_limits<double>::infinity();
+  for (int j = 0; j < profile.samples(); ++j) {
+    lo = std::max(lo, profile.me_min_kg[j]);
+    hi = std::min(hi, profile.me_max_kg[j]);
+  }
+  lo += problem.eps;
+  hi -= problem.eps;
+  auto clamp = [](double v, const PositiveRange& r) { return std::min(r.upper, std::max(r.lower, v)); };
+  StartGains s;
+  s.H_kg = clamp(lo < hi ? std::sqrt(lo * hi) : 0.5 * (lo + hi), problem.bounds.H_kg);
+  s.K_N_per_m = clamp(std::sqrt(problem.bounds.K_N_per_m.lower * problem.bounds.K_N_per_m.upper),
+                      problem.bounds.K_N_per_m);
+  s.D_N_s_per_m = clamp(2.0 * std::sqrt(s.K_N_per_m * s.H_kg), problem.bounds.D_N_s_per_m);
+  s.alpha_per_s = clamp(s.D_N_s_per_m / (2.0 * s.H_kg), problem.bounds.alpha_per_s);
+  return s;
+}
+
+DesignResult Design(const DesignProblem& problem, const ProgressCallback& progress) {
+  const Clock::time_point t0 = Clock::now();
+  std::string why;
+  if (!problem.IsValid(&why)) throw std::invalid_argument(why);
+  DesignResult r;
+  r.problem_name = problem.name;
+  if (!ComputeTrajectoryProfile(problem.leg, CycloidGait(problem.gait), problem.trajectory_step_s,
+                                &r.profile, &why)) {
+    throw std::invalid_argument("gait: " + why + " (leg '" + problem.leg.name + "')");
+  }
+  for (std::size_t i = 0; i < problem.scenarios.size(); ++i) {
+    try {
+      (void)sim::InitialState<double>(problem.scenarios[i].scenario);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("scenarios[" + std::to_string(i) + "] ('" +
+                                  problem.scenarios[i].scenario.name + "'): " + e.what());
+    }
+  }
+  ThreadPool pool(problem.search.threads);
+  const TrackingObjective validation(problem, 0.0, &pool);
+  const StartGains start = problem.start ? *problem.start : DefaultStart(problem, r.profile);
+  const double w = problem.omega_rad_per_s();
+  std::vector<ImpedanceSchedule> starts = {
+      ConstantSchedule(start.H_kg * Matrix3d::Identity(), start.D_N_s_per_m * Matrix3d::Identity(),
+                       start.K_N_per_m * Matrix3d::Identity(), start.alpha_per_s, w)};
+  if (problem.constant_baseline && problem.family.harmonics > 0) {
+    ScheduleFamilyOptions constant = problem.family;
+    constant.harmonics = 0;
+    r.constant = DesignFamily(problem, constant, starts, r.profile, &pool, validation, progress,
+                              "constant");
+    if (r.constant->feasible) starts.push_back(r.constant->assessment.schedule);
+  }
+  r.variable = DesignFamily(problem, problem.family, starts, r.profile, &pool, validation, progress,
+                            problem.family.harmonics > 0 ? "variable" : "constant");
+  r.paper = Assess(problem, PaperSchedule(), r.profile, validation, "paper Table 1");
+  r.ratio = std::numeric_limits<double>::quiet_NaN();
+  if (r.constant && r.constant->accepted && r.variable.accepted) {
+    r.ratio = r.variable.validation_objective_m() / r.constant->validation_objective_m();
+  }
+  if (r.constant && r.constant->feasible && r.variable.feasible &&
+      r.variable.design_objective_m > r.constant->design_objective_m) {
+    r.notes.push_back("the variable search ended above the constant one although it started from "
+                      "it: a later tightening round cost more than the harmonics gained");
+  }
+  for (const FamilyDesign* f : {&r.variable, r.constant ? &*r.constant : nullptr}) {
+    if (f == nullptr) continue;
+    r.simulations += f->simulations;
+  }
+  r.seconds = Seconds(t0);
+  return r;
+}
+
+}  // namespace vic::design

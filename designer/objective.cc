@@ -1,0 +1,262 @@
+#include "vic/designer/objective.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <type_traits>
+
+#include <ceres/jet.h>
+
+#include "vic/sim/closed_loop.h"
+
+namespace vic::design {
+namespace {
+
+// A sample time closer than this to a step start (relative to dt) is that
+// step start: the simulator's clock accumulates round-off over many steps.
+constexpr double kSampleTimeTolerance = 1e-6;
+
+double Value(double x) { return x; }
+template <typename Jet>
+double Value(const Jet& x) {
+  return x.a;
+}
+
+}  // namespace
+
+double Evaluation::objective_m() const { return std::sqrt(objective_m2); }
+
+TrackingObjective::TrackingObjective(const DesignProblem& problem, double dt_s, ThreadPool* pool)
+    : problem_(problem), pool_(pool) {
+  per_sample_ = 3 + (problem.weights.force_error_m2_per_N2 > 0.0 ? 3 : 0) +
+                (problem.weights.effort_m2_per_N2m2 > 0.0 ? 3 : 0);
+  for (const DesignScenario& d : problem.scenarios) {
+    sim::Scenario s = d.scenario;
+    if (dt_s > 0.0) s.integration.dt_s = dt_s;
+    s.integration.record_interval_s = 0.0;
+    const double interval = s.controller.rate_Hz > 0.0 ? 1.0 / s.controller.rate_Hz
+                                                       : problem.weights.continuous_sample_interval_s;
+    // Samples k * interval < duration (to round-off).
+    const int n = static_cast<int>(std::ceil(s.integration.duration_s / interval - 1e-9));
+    scenarios_.push_back(s);
+    sample_interval_s_.push_back(interval);
+    sample_count_.push_back(std::max(1, n));
+    residual_offset_.push_back(residual_count_);
+    residual_count_ += per_sample_ * std::max(1, n);
+  }
+}
+
+template <typename T, typename Record>
+ScenarioRun TrackingObjective::RunScenario(int index, const ImpedanceScheduleT<T>& s,
+                                           Record&& record, Trace* trace,
+                                           Maxima<T>* maxima) const {
+  const sim::Scenario& sc = scenarios_[index];
+  const double interval = sample_interval_s_[index];
+  const int N = sample_count_[index];
+  const double tol = kSampleTimeTolerance * sc.integration.dt_s;
+  const double w_f = problem_.weights.force_error_m2_per_N2;
+  const double w_tau = problem_.weights.effort_m2_per_N2m2;
+  ScenarioRun run;
+  double sum_e2 = 0.0, sum_f2 = 0.0, sum_total = 0.0;
+  int k = 0;
+  auto sink = [&](double t, const sim::State<T>&, const sim::StageOutputs<T>& o, double) {
+    double f_norm2 = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      f_norm2 += Value(o.force[i]) * Value(o.force[i]);
+      const double tau = std::abs(Value(o.tau[i]));
+      if (tau > run.max_torque_Nm[i]) {
+        run.max_torque_Nm[i] = tau;
+        if (maxima) maxima->value[1 + i] = Value(o.tau[i]) < 0.0 ? T(-o.tau[i]) : T(o.tau[i]);
+      }
+    }
+    const double f_norm = std::sqrt(f_norm2);
+    if (f_norm > run.peak_contact_force_N) {
+      run.peak_contact_force_N = f_norm;
+      // |f| > 0 here, so its derivative is finite.
+      using std::sqrt;
+      if (maxima) maxima->value[0] = sqrt(o.force.squaredNorm());
+    }
+    while (k < N && t >= k * interval - tol) {
+      const Vec3<T> e = o.plant.terms.foot_H - o.desired.position_H.template cast<T>();
+      const Vec3<T> fe = o.force - o.force_hat;
+      record(k, e, fe, o.tau);
+      if constexpr (std::is_same_v<T, double>) {
+        if (trace) {
+          trace->push_back({k * interval, o.desired.position_H, o.plant.terms.foot_H, o.force,
+                            o.force_hat, o.tau, o.desired.swing});
+        }
+      }
+      double e2 = 0.0, f2 = 0.0, tau2 = 0.0;
+      for (int i = 0; i < 3; ++i) {
+        e2 += Value(e[i]) * Value(e[i]);
+        f2 += Value(fe[i]) * Value(fe[i]);
+        tau2 += Value(o.tau[i]) * Value(o.tau[i]);
+      }
+      sum_e2 += e2;
+      sum_f2 += f2;
+      sum_total += e2 + w_f * f2 + w_tau * tau2;
+      run.max_error_m = std::max(run.max_error_m, std::sqrt(e2));
+      ++k;
+    }
+  };
+  const sim::RunFailure failure = sim::RunClosedLoop<T>(sc, s, sink);
+  run.samples = k;
+  run.ok = !failure.failed && k == N;
+  if (failure.failed) {
+    run.failure = failure.message;
+  } else if (k != N) {
+    run.failure = "the run ended after " + std::to_string(k) + " of " + std::to_string(N) + " samples";
+  }
+  if (k > 0) {
+    run.mean_square = sum_total / N;
+    run.rms_error_m = std::sqrt(sum_e2 / k);
+    run.rms_force_error_N = std::sqrt(sum_f2 / k);
+  }
+  return run;
+}
+
+double TrackingObjective::LimitViolation(const Evaluation& e) const {
+  const ScenarioLimits& l = problem_.limits;
+  double worst = -std::numeric_limits<double>::infinity();
+  for (const ScenarioRun& r : e.runs) {
+    if (std::isfinite(l.peak_contact_force_N))
+      worst = std::max(worst, r.peak_contact_force_N / l.peak_contact_force_N - 1.0);
+    for (int i = 0; i < 3; ++i) {
+      if (std::isfinite(l.max_torque_Nm[i]))
+        worst = std::max(worst, r.max_torque_Nm[i] / l.max_torque_Nm[i] - 1.0);
+    }
+  }
+  return std::isfinite(worst) ? worst : -1.0;
+}
+
+Evaluation TrackingObjective::Combine(std::vector<ScenarioRun> runs) const {
+  Evaluation e;
+  e.runs = std::move(runs);
+  e.ok = true;
+  e.objective_m2 = 0.0;
+  for (std::size_t i = 0; i < e.runs.size(); ++i) {
+    e.ok = e.ok && e.runs[i].ok;
+    e.objective_m2 += problem_.scenarios[i].weight * e.runs[i].mean_square;
+  }
+  if (!e.ok) e.objective_m2 = std::numeric_limits<double>::infinity();
+  e.limit_violation = LimitViolation(e);
+  return e;
+}
+
+Evaluation TrackingObjective::Evaluate(const ImpedanceSchedule& s) const {
+  return Evaluate(s, nullptr);
+}
+
+Evaluation TrackingObjective::Evaluate(const ImpedanceSchedule& s, std::vector<Trace>* traces) const {
+  const int S = static_cast<int>(scenarios_.size());
+  std::vector<ScenarioRun> runs(S);
+  if (traces) traces->assign(S, Trace());
+  pool_->ParallelFor(S, [&](int i) {
+    runs[i] = RunScenario<double>(i, s, [](int, const Vector3d&, const Vector3d&, const Vector3d&) {},
+                                  traces ? &(*traces)[i] : nullptr);
+  });
+  simulations_ += S;
+  return Combine(std::move(runs));
+}
+
+bool TrackingObjective::Residuals(const ScheduleFamily& family, const double* x, double* residuals,
+                                  double* jacobian, Evaluation* evaluation,
+                                  std::vector<double>* limit_gradient) const {
+  const int S = static_cast<int>(scenarios_.size());
+  const int n = family.size();
+  const double sw_f = std::sqrt(problem_.weights.force_error_m2_per_N2);
+  const double sw_tau = std::sqrt(problem_.weights.effort_m2_per_N2m2);
+  const bool with_force = problem_.weights.force_error_m2_per_N2 > 0.0;
+  const bool with_effort = problem_.weights.effort_m2_per_N2m2 > 0.0;
+  std::fill(residuals, residuals + residual_count_, 0.0);
+  std::vector<ScenarioRun> runs(S);
+  // Writes the residuals of sample k of scenario i through `put(row, value)`.
+  auto write = [&](int i, int k, const auto& e, const auto& fe, const auto& tau, auto&& put) {
+    const double w = std::sqrt(problem_.scenarios[i].weight / sample_count_[i]);
+    int row = residual_offset_[i] + k * per_sample_;
+    for (int q = 0; q < 3; ++q) put(row++, w * e[q]);
+    if (with_force) {
+      for (int q = 0; q < 3; ++q) put(row++, (w * sw_f) * fe[q]);
+    }
+    if (with_effort) {
+      for (int q = 0; q < 3; ++q) put(row++, (w * sw_tau) * tau[q]);
+    }
+  };
+  if (jacobian == nullptr) {
+    const ImpedanceSchedule s = family.Decode<double>(x);
+    pool_->ParallelFor(S, [&](int i) {
+      runs[i] = RunScenario<double>(i, s, [&](int k, const Vector3d& e, const Vector3d& fe, const Vector3d& tau) {
+        write(i, k, e, fe, tau, [&](int row, double v) { residuals[row] = v; });
+      });
+    });
+    simulations_ += S;
+  } else {
+    using Jet = ceres::Jet<double, kJacobianLanes>;
+    const int chunks = (n + kJacobianLanes - 1) / kJacobianLanes;
+    std::fill(jacobian, jacobian + static_cast<long>(residual_count_) * n, 0.0);
+    if (limit_gradient) limit_gradient->assign(static_cast<std::size_t>(4 * S) * n, 0.0);
+    pool_->ParallelFor(S * chunks, [&](int task) {
+      const int i = task / chunks, c = task % chunks;
+      std::vector<Jet> xj(n);
+      for (int j = 0; j < n; ++j) {
+        xj[j] = Jet(x[j]);
+        if (j / kJacobianLanes == c) xj[j].v[j % kJacobianLanes] = 1.0;
+      }
+      const ImpedanceScheduleT<Jet> s = family.Decode<Jet>(xj.data());
+      Maxima<Jet> maxima;
+      ScenarioRun run = RunScenario<Jet>(i, s, [&](int k, const Vec3<Jet>& e, const Vec3<Jet>& fe, const Vec3<Jet>& tau) {
+        write(i, k, e, fe, tau, [&](int row, const Jet& v) {
+          if (c == 0) residuals[row] = v.a;
+          for (int l = 0; l < kJacobianLanes; ++l) {
+            const int col = c * kJacobianLanes + l;
+            if (col < n) jacobian[static_cast<long>(row) * n + col] = v.v[l];
+          }
+        });
+      }, nullptr, &maxima);
+      if (limit_gradient) {
+        for (int q = 0; q < 4; ++q) {
+          for (int l = 0; l < kJacobianLanes; ++l) {
+            const int col = c * kJacobianLanes + l;
+            if (col < n) (*limit_gradient)[static_cast<std::size_t>(4 * i + q) * n + col] = maxima.value[q].v[l];
+          }
+        }
+      }
+      if (c == 0) runs[i] = std::move(run);
+    });
+    simulations_ += static_cast<long>(S) * chunks;
+  }
+  Evaluation e = Combine(std::move(runs));
+  const bool ok = e.ok;
+  if (evaluation) *evaluation = std::move(e);
+  return ok;
+}
+
+std::vector<std::string> TrackingObjective::DescribeLimitViolations(const Evaluation& e) const {
+  const ScenarioLimits& l = problem_.limits;
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < e.runs.size(); ++i) {
+    const ScenarioRun& r = e.runs[i];
+    if (!r.ok) continue;  // a run that stopped early is reported as such, not by its limits
+    const std::string who = "scenario '" + scenarios_[i].name + "': ";
+    std::ostringstream m;
+    m.precision(4);
+    if (r.peak_contact_force_N > l.peak_contact_force_N) {
+      m << who << "peak contact force " << r.peak_contact_force_N << " N > limit "
+        << l.peak_contact_force_N << " N";
+      out.push_back(m.str());
+      m.str("");
+    }
+    for (int j = 0; j < 3; ++j) {
+      if (r.max_torque_Nm[j] > l.max_torque_Nm[j]) {
+        m << who << "joint " << j + 1 << " torque " << r.max_torque_Nm[j] << " N m > limit "
+          << l.max_torque_Nm[j] << " N m";
+        out.push_back(m.str());
+        m.str("");
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace vic::design

@@ -1,0 +1,61 @@
+#pragma once
+// Acceptance of a designed schedule (SPEC 10): the independent certifier of
+// `vic verify` (SPEC 9) on its own grid, Weyl bound between samples, for
+// every schedule condition; Assumption 3 and Theorem 1 sampled along the
+// gait; then a validation simulation of every design scenario at its own
+// integration step, which must complete within the scenario limits.
+//
+// The same assessment explains why a schedule is rejected: the paper's
+// Table 1 schedule is assessed this way for the report.
+
+#include <string>
+#include <vector>
+
+#include "vic/certifier.h"
+#include "vic/designer/design_problem.h"
+#include "vic/designer/objective.h"
+#include "vic/schedule.h"
+#include "vic/stability_conditions.h"
+
+namespace vic::design {
+
+struct Assessment {
+  std::string label;
+  ImpedanceSchedule schedule;
+  /// The certifier's results: the problem's schedule conditions (certified
+  /// or not, for all t), A3.lower, A3.upper and Theorem 1 for each distinct
+  /// observer gain of the scenarios (sampled).
+  std::vector<ConditionResult> results;
+  Verdict overall = Verdict::kInconclusive;
+  bool certified = false;  ///< overall == kCertified
+  /// The validation runs (each scenario's own dt_s), and their samples.
+  Evaluation validation;
+  std::vector<Trace> traces;
+  /// Every run completed and stayed within the problem's limits.
+  bool validation_ok = false;
+  /// Why the schedule is not accepted, one reason a line (empty: accepted).
+  std::vector<std::string> reasons;
+
+  bool accepted() const { return certified && validation_ok; }
+};
+
+/// The certifier options acceptance uses: the problem's, with its eps and
+/// trajectory step.
+CertifierOptions AcceptanceCertifierOptions(const DesignProblem& problem);
+
+/// The distinct observer gains X (s/kg) of the scenarios that use the observer.
+std::vector<Matrix3d> ObserverGains(const DesignProblem& problem);
+
+/// Assesses `s`: certification (see above) and a validation run through
+/// `validation` (a TrackingObjective at the scenarios' own dt). Never throws
+/// for a bad schedule: everything wrong with it is in `reasons`.
+Assessment Assess(const DesignProblem& problem, const ImpedanceSchedule& s,
+                  const TrajectoryProfile& profile, const TrackingObjective& validation,
+                  const std::string& label);
+
+/// One line for a condition result that is not passing: "A3.lower (H -
+/// lambda_min(M_e) I) sampled-violated: margin -0.1299 kg at t = 0 s (1000
+/// of 1000 samples fail)".
+std::string DescribeFailure(const ConditionResult& r);
+
+}  // namespace vic::design

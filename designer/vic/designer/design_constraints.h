@@ -1,0 +1,107 @@
+#pragma once
+// The cheap constraints of the search: every schedule condition of SPEC 8
+// (A1, C1-C4) with margin eps at the design samples, and Assumption 3 at the
+// samples along the gait, as normalised inequalities g(x) <= 0 for NLopt.
+// "Cheap" because they need no simulation: one evaluation of all of them
+// costs microseconds, so a candidate that fails them is rejected before any
+// simulation runs. The scenario limits (torque, contact force) come from the
+// simulations instead (objective.h).
+//
+// Each condition's samples are split into `groups` runs of consecutive
+// times; one constraint is the worst sample of one run:
+//
+//   g = (eps + extra - min_{t in run} lambda_min(S(t))) / scale,
+//
+// scale being a typical magnitude of the condition (from the bounds), so
+// that a tolerance means the same for every condition. Grouping keeps the
+// constraint count small (COBYLA's cost grows with it) while telling the
+// solver where in the cycle a condition binds.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "vic/designer/design_problem.h"
+#include "vic/designer/schedule_family.h"
+#include "vic/stability_conditions.h"
+
+namespace vic::design {
+
+/// What one constraint stands for, for reports.
+struct ConstraintInfo {
+  ConditionId id = ConditionId::kA1H;
+  double begin_s = 0.0, end_s = 0.0;  ///< the run of sample times it covers
+  double scale = 1.0;                 ///< normalisation, in the condition's unit
+};
+
+/// Margins on top of eps, per condition (in its unit), raised by the
+/// acceptance loop where the certifier finds a violation between samples.
+/// Indexed by ConditionId (A1.H .. C4, then A3.lower, A3.upper).
+using ExtraMargins = std::array<double, kNumScheduleConditions + 2>;
+
+inline int ExtraMarginIndex(ConditionId id) {
+  return id == ConditionId::kA3Lower   ? kNumScheduleConditions
+         : id == ConditionId::kA3Upper ? kNumScheduleConditions + 1
+                                       : static_cast<int>(id);
+}
+
+/// A typical magnitude of condition `id` under the problem's bounds (the
+/// geometric means of the ranges: H for A1.H and Assumption 3, D for A1.D
+/// and C3, K for A1.K and C2, alpha for C1, alpha K for C4), in its unit:
+/// the constraints' normalisation.
+double ConditionScale(const DesignProblem& problem, ConditionId id);
+
+class DesignConstraints {
+ public:
+  /// `samples` per schedule period for the schedule conditions; Assumption 3
+  /// at every sample of `profile`. Preconditions: a valid problem, profile of
+  /// the problem's leg and gait.
+  DesignConstraints(const DesignProblem& problem, const ScheduleFamily& family,
+                    const TrajectoryProfile& profile, int samples, const ExtraMargins& extra,
+                    int groups = 8);
+
+  int size() const { return static_cast<int>(info_.size()); }
+  const std::vector<ConstraintInfo>& info() const { return info_; }
+
+  /// g(x) for the decision vector x (family.size() values) into g (size()).
+  void Evaluate(const double* x, double* g) const;
+  /// The same for a schedule of the family, on double or on the
+  /// refinement's ceres::Jet<double, kJacobianLanes> (instantiated for
+  /// those two): each constraint is its run's worst sample, chosen by value,
+  /// so its derivative is that sample's.
+  template <typename T>
+  void Evaluate(const ImpedanceScheduleT<T>& s, T* g) const;
+
+  /// max_i g_i(x) (<= 0: all hold).
+  double MaxViolation(const double* x) const;
+
+  /// The conditions with some g > tolerance, one line each, worst first:
+  /// "C4 (alpha K - Kdot/2 - ...) falls short of eps by up to 12.3 N/(m s)
+  /// (3 of 8 runs of samples, t in [0.25, 0.625) s)".
+  std::vector<std::string> Describe(const double* g, double tolerance) const;
+
+  int samples() const { return samples_; }
+
+ private:
+  /// cos(k w t_j), sin(k w t_j) for k = 1..N, row j: the schedule at the
+  /// fixed sample times without a trigonometric call.
+  struct TrigTable {
+    int harmonics = 0;
+    std::vector<double> c, s;  ///< row-major, samples x harmonics
+  };
+  static TrigTable MakeTable(const std::vector<double>& times, double omega, int harmonics);
+
+  const ScheduleFamily& family_;
+  const TrajectoryProfile& profile_;
+  double eps_;
+  ExtraMargins extra_;
+  int samples_;
+  std::vector<ConditionId> conditions_;  ///< schedule conditions, C1 excluded
+  std::vector<double> times_;            ///< design sample times, s
+  TrigTable design_table_, profile_table_;
+  std::vector<int> group_begin_;         ///< first sample of each run (plus end)
+  std::vector<int> profile_group_begin_;
+  std::vector<ConstraintInfo> info_;
+};
+
+}  // namespace vic::design

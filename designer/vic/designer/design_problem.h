@@ -1,0 +1,208 @@
+#pragma once
+// The design problem of SPEC 10: which schedules may be chosen (the family
+// and its bounds), which must be rejected (the stability conditions with
+// margin eps, Assumption 3, the scenarios' limits), and what is minimised
+// (the tracking error of closed-loop simulations of the design scenarios).
+//
+// Every field has a default; DesignProblem::IsValid() says which field is
+// wrong and why. The YAML form is read in io/design_problem_yaml.h; the
+// commented default problem is data/default_design.yaml.
+//
+// Units: H in kg, D in N s/m, K in N/m, alpha in 1/s, times in s, forces in
+// N, torques in N m, tracking errors in m.
+//
+// Common mistakes:
+//  - A problem whose scenarios have an exact controller model, exact force
+//    feedback and no initial error has e = 0 for every schedule (SPEC 10):
+//    the search then has nothing to minimise. IsValid() rejects it.
+//  - eps has the unit of each condition's matrix (kg for H and Assumption 3,
+//    N/m for K and C2, ...): one number means different things for different
+//    conditions, exactly as in `vic verify --eps`.
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vic/certifier.h"
+#include "vic/gait.h"
+#include "vic/leg_model.h"
+#include "vic/sim/scenario.h"
+#include "vic/stability_conditions.h"
+
+namespace vic::design {
+
+/// Shape of every coefficient matrix of H, D and K.
+enum class MatrixStructure {
+  kDiagonal,  ///< 3 entries per coefficient (the common case)
+  kFull,      ///< symmetric: 6 entries per coefficient
+};
+
+/// "diagonal" or "full".
+const char* StructureName(MatrixStructure s);
+
+/// The schedules searched (SPEC 7, 10): H, D, K are Fourier series with
+/// `harmonics` harmonics of w = 2 pi / T_gait, so they repeat every gait
+/// cycle; alpha is constant.
+struct ScheduleFamilyOptions {
+  /// N. 0 = constant gains (the baseline the variable design must beat).
+  int harmonics = 1;
+  MatrixStructure structure = MatrixStructure::kDiagonal;
+};
+
+/// A closed interval [lower, upper] with 0 < lower <= upper.
+struct PositiveRange {
+  double lower = 0.0;
+  double upper = 0.0;
+};
+
+/// The search box. The constant (mean) diagonal entries of H, D, K and alpha
+/// are searched on a log scale within their ranges; every other coefficient
+/// is bounded relative to the constant diagonal, which keeps the box
+/// meaningful whatever the magnitudes.
+struct DesignBounds {
+  PositiveRange H_kg{0.05, 1.0};             ///< each diagonal entry of H0, kg
+  PositiveRange D_N_s_per_m{1.0, 500.0};     ///< each diagonal entry of D0, N s/m
+  PositiveRange K_N_per_m{10.0, 20000.0};    ///< each diagonal entry of K0, N/m
+  PositiveRange alpha_per_s{0.1, 100.0};     ///< alpha, 1/s
+  /// Each harmonic coefficient entry (i, j) of A = H, D, K is bounded by
+  /// this fraction of sqrt(A0_ii A0_jj): 0.9 lets a gain swing to 10 % of
+  /// its mean with one harmonic. In [0, 1).
+  double max_relative_harmonic = 0.9;
+  /// Full structure only: each off-diagonal entry of A0 is bounded by this
+  /// fraction of sqrt(A0_ii A0_jj). In [0, 1).
+  double max_relative_coupling = 0.5;
+};
+
+/// Terms of the objective besides the tracking error. The objective is
+///   J = sum_s w_s mean_k ( |e(t_k)|^2 + w_f |f - f_hat|^2 + w_tau |tau|^2 )
+/// over the samples t_k of scenario s, in m^2; it is reported as sqrt(J) in m
+/// (a weighted RMS foot error when w_f = w_tau = 0).
+struct ObjectiveWeights {
+  /// w_f: weight of the force-estimate error, m^2/N^2 (0 = not counted).
+  double force_error_m2_per_N2 = 0.0;
+  /// w_tau: weight of the joint torque (effort), m^2/(N m)^2 (0 = not counted).
+  double effort_m2_per_N2m2 = 0.0;
+  /// Sample spacing of scenarios with continuous control, s. A fixed-rate
+  /// controller is sampled at its own ticks (always step boundaries).
+  double continuous_sample_interval_s = 1e-3;
+};
+
+/// Limits every simulation of a candidate must respect (SPEC 10).
+struct ScenarioLimits {
+  /// Largest applied joint torque |tau_i|, N m (joints 1-3); infinity = none.
+  /// The plant saturates at the leg's torque_limit_Nm whatever this is, so a
+  /// limit below that keeps a torque reserve.
+  std::array<double, 3> max_torque_Nm{std::numeric_limits<double>::infinity(),
+                                      std::numeric_limits<double>::infinity(),
+                                      std::numeric_limits<double>::infinity()};
+  /// Largest contact force |f| on the foot over a run, N; infinity = none.
+  double peak_contact_force_N = std::numeric_limits<double>::infinity();
+
+  bool any() const;
+};
+
+/// One closed-loop simulation the objective is made of.
+struct DesignScenario {
+  /// Plant, controller model, environment, controller and integration. Its
+  /// `schedule` is replaced by each candidate; its gait and plant must be the
+  /// problem's.
+  sim::Scenario scenario;
+  /// w_s >= 0, dimensionless.
+  double weight = 1.0;
+};
+
+/// A constant diagonal schedule to start from (each gain = value * I).
+struct StartGains {
+  double H_kg = 0.3;
+  double D_N_s_per_m = 30.0;
+  double K_N_per_m = 600.0;
+  double alpha_per_s = 5.0;
+};
+
+/// How the search runs (designer.h, search.h).
+struct SearchOptions {
+  /// Seed of every random choice (the global stage); a seed gives one result.
+  std::uint64_t seed = 1;
+  /// Global stage (NLopt GN_ISRES): candidates simulated at most. Candidates
+  /// that fail the cheap constraints (conditions, Assumption 3) are rejected
+  /// without a simulation and do not count. 0 skips the stage.
+  int global_evaluations = 200;
+  /// ISRES population; 0 = 2 (n + 1) for n decision variables, capped at 60.
+  int global_population = 0;
+  /// Local stage (NLopt LN_COBYLA): simulations at most. 0 skips it.
+  int local_evaluations = 200;
+  /// Refinement (Ceres Levenberg-Marquardt on the tracking residuals, exact
+  /// Jacobian by automatic differentiation through the simulator):
+  /// iterations at most. 0 skips it.
+  int refinement_iterations = 30;
+  /// Worker threads, the caller included; 0 = all cores. Results do not
+  /// depend on it.
+  int threads = 0;
+  /// Integration step of the search's simulations, s; 0 = each scenario's
+  /// own dt_s. Validation always uses the scenario's own dt_s.
+  double design_dt_s = 1e-3;
+  /// Stop the search's stages once this much wall time has passed, s
+  /// (0 = no limit). A time limit makes results depend on the machine, so it
+  /// is off by default.
+  double max_seconds = 0.0;
+
+  bool IsValid(std::string* error) const;
+};
+
+/// How a result is accepted (SPEC 10: certified, then a validation run).
+struct AcceptanceOptions {
+  /// The independent certifier's options (eps is the problem's). Its
+  /// initial_intervals is its own grid, finer than the design samples.
+  CertifierOptions certifier;
+  /// Certification failures (violations between the design samples) are
+  /// answered by doubling the design samples and raising the design margin,
+  /// then searching again from the last design: at most this many times.
+  int max_tightening_rounds = 3;
+};
+
+struct DesignProblem {
+  std::string name = "design";
+  LegModel leg;             ///< the plant of every scenario
+  GaitParameters gait;      ///< the desired gait; w = 2 pi / gait.period_s
+  ScheduleFamilyOptions family;
+  DesignBounds bounds;
+  /// Margin of every condition: lambda_min(S) >= eps at the design samples
+  /// and, for acceptance, for all t (certified). In each condition's unit.
+  double eps = 1e-3;
+  /// The condition set designed for: only kRederived is possible (C4p fails
+  /// for every periodic schedule, SPEC 8).
+  ConditionSet conditions = ConditionSet::kRederived;
+  /// Samples per schedule period at which the schedule conditions are
+  /// constrained during the search (>= 8). Acceptance certifies between them.
+  int design_samples = 64;
+  /// Step of the samples along the gait for Assumption 3 (and Theorem 1 at
+  /// acceptance), s. The certifier samples Assumption 3 at the same times.
+  double trajectory_step_s = 1e-3;
+  ObjectiveWeights weights;
+  ScenarioLimits limits;
+  std::vector<DesignScenario> scenarios;
+  /// The search's feasible start; none = derived from the bounds and
+  /// Assumption 3 (designer.cc). Checked: an infeasible start is repaired by
+  /// a feasibility stage, not trusted.
+  std::optional<StartGains> start;
+  SearchOptions search;
+  AcceptanceOptions acceptance;
+  /// Also search the best constant-gain schedule (harmonics = 0) with the
+  /// same stages, report it and start the variable search from it too.
+  bool constant_baseline = true;
+  /// Rate of the exported gain table, Hz (rows = rate * gait period).
+  double export_rate_Hz = 500.0;
+
+  /// Base angular frequency of the family, rad/s: 2 pi / gait period.
+  double omega_rad_per_s() const;
+
+  /// Checks every field and that the scenarios share the problem's leg and
+  /// gait and carry something that makes gains matter (SPEC 10). On failure
+  /// returns false and says which field and why (when `error` is not null).
+  bool IsValid(std::string* error) const;
+};
+
+}  // namespace vic::design

@@ -1,0 +1,85 @@
+#pragma once
+// The designer's main job (SPEC 10): search a variable gain schedule that
+// satisfies every stability condition and Assumption 3 while minimising the
+// simulated tracking error, accept it only once the independent certifier
+// passes on it and a validation simulation runs, and compare it with the
+// best constant-gain schedule found by the same search and with the paper's
+// Table 1 schedule.
+//
+//   vic::design::DesignProblem problem = vic::io::LoadDesignProblemYaml(path);
+//   vic::design::DesignResult r = vic::design::Design(problem, progress);
+//   if (r.variable.accepted) ...export r.variable.assessment.schedule...
+//
+// Acceptance loop: the search constrains the conditions at design samples;
+// if the certifier then finds a violation between samples (or cannot decide
+// one), the design samples are doubled, that condition's margin is raised by
+// twice its deficit, and the local stages run again from the last design. A
+// validation run (fine dt) over a limit tightens the search's copy of that
+// limit likewise. After AcceptanceOptions::max_tightening_rounds the result
+// is reported not accepted, with the reasons, never silently.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vic/designer/acceptance.h"
+#include "vic/designer/design_constraints.h"
+#include "vic/designer/design_problem.h"
+#include "vic/designer/search.h"
+#include "vic/stability_conditions.h"
+
+namespace vic::design {
+
+/// One family's design: search rounds and the acceptance of the result.
+struct FamilyDesign {
+  std::string label;  ///< "variable" or "constant"
+  ScheduleFamilyOptions family;
+  int decision_variables = 0;
+  bool feasible = false;  ///< the search found a point satisfying every constraint
+  bool accepted = false;  ///< certified and validated
+  /// Every stage of every round, in order (round r > 0 prefixed "round r: ").
+  std::vector<StageReport> stages;
+  /// When infeasible: what binds (constraints, limits, bounds).
+  std::vector<std::string> binding;
+  int tightening_rounds = 0;
+  int design_samples = 0;      ///< of the last round
+  ExtraMargins extra_margin{};  ///< of the last round, per condition (its unit)
+  ScenarioLimits design_limits;  ///< the search's limits in the last round
+  std::vector<double> x;         ///< decision vector of the result
+  double start_objective_m = 0.0;   ///< sqrt(J) of the feasible start, design dt
+  double design_objective_m = 0.0;  ///< sqrt(J) of the result, design dt
+  Evaluation design_evaluation;
+  Assessment assessment;  ///< of the result (schedule, certificate, validation)
+  /// sqrt(J) of the validation runs (each scenario's own dt), m.
+  double validation_objective_m() const { return assessment.validation.objective_m(); }
+  long simulations = 0;
+  double seconds = 0.0;
+};
+
+struct DesignResult {
+  std::string problem_name;
+  FamilyDesign variable;
+  std::optional<FamilyDesign> constant;  ///< when problem.constant_baseline
+  Assessment paper;                      ///< the paper's Table 1 schedule
+  TrajectoryProfile profile;             ///< M_e along the gait (for plots, A3)
+  /// variable / constant validation objective (NaN without a baseline or
+  /// when either is not accepted).
+  double ratio = 0.0;
+  std::vector<std::string> notes;
+  long simulations = 0;
+  double seconds = 0.0;
+};
+
+/// The constant start of the search: problem.start if given, else H0 in the
+/// middle of the Assumption 3 band (and the bounds), K0 the geometric mean
+/// of its bounds, D0 for a damping ratio of 1 (D = 2 sqrt(K H)), alpha =
+/// D0 / (2 H0), which gives C3 = D0/2 and C2 = K0 + D0^2/(4 H0) > 0.
+StartGains DefaultStart(const DesignProblem& problem, const TrajectoryProfile& profile);
+
+/// Runs the design. Throws std::invalid_argument for a problem that fails
+/// IsValid(), a gait out of the leg's reach, or a scenario that cannot start
+/// (the message names the field); an infeasible problem is not an
+/// exception (variable.feasible = false, with the binding constraints).
+DesignResult Design(const DesignProblem& problem, const ProgressCallback& progress);
+
+}  // namespace vic::design

@@ -1,0 +1,137 @@
+#pragma once
+// The objective of SPEC 10: closed-loop simulations of the design scenarios
+// under a candidate schedule, reduced to
+//
+//   J = sum_s w_s (1/N_s) sum_k ( |e(t_k)|^2 + w_f |f - f_hat|^2 + w_tau |tau|^2 )   (m^2)
+//
+// over N_s fixed sample times t_k = k * Delta_s of scenario s (Delta_s = its
+// control period, at whose ticks a step always begins; for continuous
+// control ObjectiveWeights::continuous_sample_interval_s). Fixed sample
+// times give a fixed residual vector r, with J = |r|^2, for least squares.
+// The scenario limits (joint torque, peak contact force) are measured on
+// the same runs.
+//
+// The scenarios of one evaluation run in parallel on a ThreadPool; the
+// Jacobian dr/dx is computed by forward-mode automatic differentiation
+// through the templated simulator (sim::RunClosedLoop on ceres::Jet), in
+// chunks of kJacobianLanes decision variables, each (scenario, chunk) one
+// parallel task. Results do not depend on the thread count.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "vic/designer/autodiff.h"
+#include "vic/designer/design_problem.h"
+#include "vic/designer/schedule_family.h"
+#include "vic/designer/thread_pool.h"
+#include "vic/schedule.h"
+#include "vic/sim/scenario.h"
+
+namespace vic::design {
+
+/// One scenario's run under one schedule.
+struct ScenarioRun {
+  bool ok = false;         ///< ran to the end (no divergence)
+  std::string failure;     ///< why not, with the time
+  int samples = 0;         ///< sample times reached (N_s when ok)
+  double mean_square = 0.0;   ///< (1/N_s) sum_k of the bracket above, m^2
+  double rms_error_m = 0.0;   ///< sqrt((1/N_s) sum_k |e(t_k)|^2), m
+  double max_error_m = 0.0;   ///< max_k |e(t_k)|, m
+  double rms_force_error_N = 0.0;  ///< at the samples, N
+  /// Largest contact force |f| over every step of the run, N.
+  double peak_contact_force_N = 0.0;
+  /// Largest applied |tau_i| over every step of the run, N m.
+  std::array<double, 3> max_torque_Nm{0.0, 0.0, 0.0};
+};
+
+/// The state at one sample time of a run, for plots. Frame H.
+struct TraceSample {
+  double t_s = 0.0;
+  Vector3d desired_foot_m, foot_m;  ///< q_ed, q_e
+  Vector3d force_N, force_hat_N;    ///< true contact force and the estimate
+  Vector3d tau_Nm;                  ///< applied joint torque
+  bool swing = false;
+};
+
+/// One scenario's samples, in time order (up to where the run stopped).
+using Trace = std::vector<TraceSample>;
+
+/// All scenarios under one schedule.
+struct Evaluation {
+  bool ok = false;            ///< every run completed
+  double objective_m2 = 0.0;  ///< J (infinity unless ok)
+  /// max over scenarios and limits of value / limit - 1: <= 0 within limits.
+  double limit_violation = 0.0;
+  std::vector<ScenarioRun> runs;  ///< one per scenario, problem order
+
+  /// sqrt(J), m: the weighted RMS reported to users.
+  double objective_m() const;
+};
+
+class TrackingObjective {
+ public:
+  /// `dt_s` > 0 replaces every scenario's integration step (the search's
+  /// coarser step); 0 keeps each scenario's own (validation). `pool` must
+  /// outlive this object. Precondition: problem.IsValid().
+  TrackingObjective(const DesignProblem& problem, double dt_s, ThreadPool* pool);
+
+  /// Runs every scenario under `s` (its schedule field is ignored).
+  /// Throws std::invalid_argument if a scenario cannot start (initial state
+  /// out of reach); divergence is not an exception (run.ok = false).
+  Evaluation Evaluate(const ImpedanceSchedule& s) const;
+
+  /// The same, also keeping every scenario's samples in `traces` (one per
+  /// scenario): the validation run, plotted.
+  Evaluation Evaluate(const ImpedanceSchedule& s, std::vector<Trace>* traces) const;
+
+  /// Length of the residual vector r (sum over scenarios of N_s times 3, 6
+  /// or 9 entries per sample).
+  int residual_count() const { return residual_count_; }
+
+  /// r(x) for decision vector x of `family`, and, if `jacobian` is not
+  /// null, dr/dx row-major (residual_count() x family.size()). `evaluation`
+  /// (may be null) receives the runs. With `jacobian`, `limit_gradient` (may
+  /// be null) receives the derivative of each run's peak contact force and
+  /// largest |tau_1..3| with respect to x, row-major (4 per scenario, in
+  /// that order, x family.size()): the value at the step where each maximum
+  /// occurs, differentiated. Returns false if a run did not complete (r is
+  /// then incomplete).
+  bool Residuals(const ScheduleFamily& family, const double* x, double* residuals,
+                 double* jacobian, Evaluation* evaluation,
+                 std::vector<double>* limit_gradient = nullptr) const;
+
+  /// value / limit - 1 for each limit of each run that exceeds it, as text:
+  /// "scenario 'ground': peak contact force 41.2 N > limit 35 N".
+  std::vector<std::string> DescribeLimitViolations(const Evaluation& e) const;
+
+  /// Simulated scenario runs so far (each scenario of each evaluation counts
+  /// one; each Jacobian chunk counts one).
+  long simulations() const { return simulations_; }
+
+  const std::vector<sim::Scenario>& scenarios() const { return scenarios_; }
+
+ private:
+  /// The Jets of a run's maxima (peak |f|, max |tau_i|), where they occur.
+  template <typename T>
+  struct Maxima {
+    T value[4] = {T(0.0), T(0.0), T(0.0), T(0.0)};
+  };
+  template <typename T, typename Record>
+  ScenarioRun RunScenario(int index, const ImpedanceScheduleT<T>& s, Record&& record,
+                          Trace* trace = nullptr, Maxima<T>* maxima = nullptr) const;
+  double LimitViolation(const Evaluation& e) const;
+  Evaluation Combine(std::vector<ScenarioRun> runs) const;
+
+  const DesignProblem& problem_;
+  ThreadPool* pool_;
+  std::vector<sim::Scenario> scenarios_;
+  std::vector<double> sample_interval_s_;
+  std::vector<int> sample_count_;
+  std::vector<int> residual_offset_;
+  int per_sample_ = 3;
+  int residual_count_ = 0;
+  mutable long simulations_ = 0;
+};
+
+}  // namespace vic::design
