@@ -110,14 +110,20 @@ void DesignConstraints::Evaluate(const ImpedanceScheduleT<T>& s, T* g) const {
       for (int k = 0; k < N; ++k) {
         const double c = design_table_.c[j * N + k], sn = design_table_.s[j * N + k];
         const double kw = (k + 1) * w;
-        const Mat3<T> h = c * s.H.cos_coeff[k] + sn * s.H.sin_coeff[k];
-        x.H += h;
-        x.H_dot += kw * (c * s.H.sin_coeff[k] - sn * s.H.cos_coeff[k]);
-        x.H_ddot -= (kw * kw) * h;
-        x.D += c * s.D.cos_coeff[k] + sn * s.D.sin_coeff[k];
-        x.D_dot += kw * (c * s.D.sin_coeff[k] - sn * s.D.cos_coeff[k]);
-        x.K += c * s.K.cos_coeff[k] + sn * s.K.sin_coeff[k];
-        x.K_dot += kw * (c * s.K.sin_coeff[k] - sn * s.K.cos_coeff[k]);
+        if (k < s.H.harmonics()) {
+          const Mat3<T> h = c * s.H.cos_coeff[k] + sn * s.H.sin_coeff[k];
+          x.H += h;
+          x.H_dot += kw * (c * s.H.sin_coeff[k] - sn * s.H.cos_coeff[k]);
+          x.H_ddot -= (kw * kw) * h;
+        }
+        if (k < s.D.harmonics()) {
+          x.D += c * s.D.cos_coeff[k] + sn * s.D.sin_coeff[k];
+          x.D_dot += kw * (c * s.D.sin_coeff[k] - sn * s.D.cos_coeff[k]);
+        }
+        if (k < s.K.harmonics()) {
+          x.K += c * s.K.cos_coeff[k] + sn * s.K.sin_coeff[k];
+          x.K_dot += kw * (c * s.K.sin_coeff[k] - sn * s.K.cos_coeff[k]);
+        }
       }
       for (int ci = 0; ci < n_cond; ++ci) {
         const ConditionId id = conditions_[ci];
@@ -143,7 +149,7 @@ void DesignConstraints::Evaluate(const ImpedanceScheduleT<T>& s, T* g) const {
       T h_min, h_max;
       if (diagonal) {
         Vec3<T> d = s.H.constant.diagonal();
-        for (int q = 0; q < N; ++q) {
+        for (int q = 0; q < std::min(N, s.H.harmonics()); ++q) {
           d += profile_table_.c[j * N + q] * s.H.cos_coeff[q].diagonal() +
                profile_table_.s[j * N + q] * s.H.sin_coeff[q].diagonal();
         }
@@ -156,7 +162,7 @@ void DesignConstraints::Evaluate(const ImpedanceScheduleT<T>& s, T* g) const {
         h_max = d[i_max];
       } else {
         Mat3<T> H = s.H.constant;
-        for (int q = 0; q < N; ++q) {
+        for (int q = 0; q < std::min(N, s.H.harmonics()); ++q) {
           H += profile_table_.c[j * N + q] * s.H.cos_coeff[q] + profile_table_.s[j * N + q] * s.H.sin_coeff[q];
         }
         h_min = SmallestEigenvalue<T>(H);

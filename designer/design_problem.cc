@@ -116,6 +116,8 @@ bool DesignProblem::IsValid(std::string* error) const {
         trajectory_step_s <= gait.period_s))
     return fail("trajectory_step_s = " + Num(trajectory_step_s) +
                 ", expected 0 < step <= the gait period");
+  if (!(std::isfinite(weights.stance_weight) && weights.stance_weight >= 0.0))
+    return fail("objective.stance_weight = " + Num(weights.stance_weight) + ", expected >= 0");
   if (!(std::isfinite(weights.force_error_m2_per_N2) && weights.force_error_m2_per_N2 >= 0.0))
     return fail("weights.force_error_m2_per_N2 must be finite and >= 0");
   if (!(std::isfinite(weights.effort_m2_per_N2m2) && weights.effort_m2_per_N2m2 >= 0.0))

@@ -20,6 +20,11 @@ using Clock = std::chrono::steady_clock;
 // deficit it found, and by at least this fraction of the condition's
 // typical magnitude (an inconclusive check has no deficit to go by).
 constexpr double kMinimumRaise = 1e-4;
+// Half-width of the global stage's box, as a fraction of each variable's
+// range, when a search starts from the best constant schedule (which the
+// baseline's own global stage found in the whole box).
+constexpr double kGlobalBoxAroundBaseline = 0.1;
+
 // The search holds the simulated limits this fraction inside the problem's:
 // its coarser step (design_dt_s, 1 ms by default) measures peaks up to about
 // 0.5 % below what the validation step (0.1 ms) finds.
@@ -37,7 +42,7 @@ FamilyDesign DesignFamily(const DesignProblem& problem, const ScheduleFamilyOpti
                           const std::vector<ImpedanceSchedule>& start_schedules,
                           const TrajectoryProfile& profile, ThreadPool* pool,
                           const TrackingObjective& validation, const ProgressCallback& progress,
-                          const std::string& label) {
+                          const std::string& label, double global_box_fraction) {
   const Clock::time_point t0 = Clock::now();
   FamilyDesign d;
   d.label = label;
@@ -70,6 +75,7 @@ FamilyDesign DesignFamily(const DesignProblem& problem, const ScheduleFamilyOpti
     in.objective = &objective;
     in.starts = starts;
     in.global = round == 0;  // later rounds repair the last design locally
+    in.global_box_fraction = global_box_fraction;
     in.label = round == 0 ? label : label + " (round " + std::to_string(round + 1) + ")";
     const SearchResult s = RunSearch(in, progress);
     for (StageReport stage : s.stages) {
@@ -184,11 +190,13 @@ DesignResult Design(const DesignProblem& problem, const ProgressCallback& progre
     ScheduleFamilyOptions constant = problem.family;
     constant.harmonics = 0;
     r.constant = DesignFamily(problem, constant, starts, r.profile, &pool, validation, progress,
-                              "constant");
+                              "constant", 1.0);
     if (r.constant->feasible) starts.push_back(r.constant->assessment.schedule);
   }
+  const bool from_baseline = starts.size() > 1;
   r.variable = DesignFamily(problem, problem.family, starts, r.profile, &pool, validation, progress,
-                            problem.family.harmonics > 0 ? "variable" : "constant");
+                            problem.family.harmonics > 0 ? "variable" : "constant",
+                            from_baseline ? kGlobalBoxAroundBaseline : 1.0);
   r.paper = Assess(problem, PaperSchedule(), r.profile, validation, "paper Table 1");
   r.ratio = std::numeric_limits<double>::quiet_NaN();
   if (r.constant && r.constant->accepted && r.variable.accepted) {

@@ -57,6 +57,7 @@ ScenarioRun TrackingObjective::RunScenario(int index, const ImpedanceScheduleT<T
   const double tol = kSampleTimeTolerance * sc.integration.dt_s;
   const double w_f = problem_.weights.force_error_m2_per_N2;
   const double w_tau = problem_.weights.effort_m2_per_N2m2;
+  const double stance_weight = problem_.weights.stance_weight;
   ScenarioRun run;
   double sum_e2 = 0.0, sum_f2 = 0.0, sum_total = 0.0;
   int k = 0;
@@ -80,7 +81,8 @@ ScenarioRun TrackingObjective::RunScenario(int index, const ImpedanceScheduleT<T
     while (k < N && t >= k * interval - tol) {
       const Vec3<T> e = o.plant.terms.foot_H - o.desired.position_H.template cast<T>();
       const Vec3<T> fe = o.force - o.force_hat;
-      record(k, e, fe, o.tau);
+      const double w_p = o.desired.swing ? 1.0 : stance_weight;
+      record(k, w_p, e, fe, o.tau);
       if constexpr (std::is_same_v<T, double>) {
         if (trace) {
           trace->push_back({k * interval, o.desired.position_H, o.plant.terms.foot_H, o.force,
@@ -95,7 +97,7 @@ ScenarioRun TrackingObjective::RunScenario(int index, const ImpedanceScheduleT<T
       }
       sum_e2 += e2;
       sum_f2 += f2;
-      sum_total += e2 + w_f * f2 + w_tau * tau2;
+      sum_total += w_p * (e2 + w_f * f2 + w_tau * tau2);
       run.max_error_m = std::max(run.max_error_m, std::sqrt(e2));
       ++k;
     }
@@ -153,7 +155,7 @@ Evaluation TrackingObjective::Evaluate(const ImpedanceSchedule& s, std::vector<T
   std::vector<ScenarioRun> runs(S);
   if (traces) traces->assign(S, Trace());
   pool_->ParallelFor(S, [&](int i) {
-    runs[i] = RunScenario<double>(i, s, [](int, const Vector3d&, const Vector3d&, const Vector3d&) {},
+    runs[i] = RunScenario<double>(i, s, [](int, double, const Vector3d&, const Vector3d&, const Vector3d&) {},
                                   traces ? &(*traces)[i] : nullptr);
   });
   simulations_ += S;
@@ -172,8 +174,9 @@ bool TrackingObjective::Residuals(const ScheduleFamily& family, const double* x,
   std::fill(residuals, residuals + residual_count_, 0.0);
   std::vector<ScenarioRun> runs(S);
   // Writes the residuals of sample k of scenario i through `put(row, value)`.
-  auto write = [&](int i, int k, const auto& e, const auto& fe, const auto& tau, auto&& put) {
-    const double w = std::sqrt(problem_.scenarios[i].weight / sample_count_[i]);
+  auto write = [&](int i, int k, double w_p, const auto& e, const auto& fe, const auto& tau,
+                   auto&& put) {
+    const double w = std::sqrt(w_p * problem_.scenarios[i].weight / sample_count_[i]);
     int row = residual_offset_[i] + k * per_sample_;
     for (int q = 0; q < 3; ++q) put(row++, w * e[q]);
     if (with_force) {
@@ -186,8 +189,8 @@ bool TrackingObjective::Residuals(const ScheduleFamily& family, const double* x,
   if (jacobian == nullptr) {
     const ImpedanceSchedule s = family.Decode<double>(x);
     pool_->ParallelFor(S, [&](int i) {
-      runs[i] = RunScenario<double>(i, s, [&](int k, const Vector3d& e, const Vector3d& fe, const Vector3d& tau) {
-        write(i, k, e, fe, tau, [&](int row, double v) { residuals[row] = v; });
+      runs[i] = RunScenario<double>(i, s, [&](int k, double w_p, const Vector3d& e, const Vector3d& fe, const Vector3d& tau) {
+        write(i, k, w_p, e, fe, tau, [&](int row, double v) { residuals[row] = v; });
       });
     });
     simulations_ += S;
@@ -205,8 +208,8 @@ bool TrackingObjective::Residuals(const ScheduleFamily& family, const double* x,
       }
       const ImpedanceScheduleT<Jet> s = family.Decode<Jet>(xj.data());
       Maxima<Jet> maxima;
-      ScenarioRun run = RunScenario<Jet>(i, s, [&](int k, const Vec3<Jet>& e, const Vec3<Jet>& fe, const Vec3<Jet>& tau) {
-        write(i, k, e, fe, tau, [&](int row, const Jet& v) {
+      ScenarioRun run = RunScenario<Jet>(i, s, [&](int k, double w_p, const Vec3<Jet>& e, const Vec3<Jet>& fe, const Vec3<Jet>& tau) {
+        write(i, k, w_p, e, fe, tau, [&](int row, const Jet& v) {
           if (c == 0) residuals[row] = v.a;
           for (int l = 0; l < kJacobianLanes; ++l) {
             const int col = c * kJacobianLanes + l;

@@ -283,8 +283,17 @@ std::string NloptStage(SearchState* state, nlopt::algorithm algorithm, long budg
   const SearchInput& in = state->in();
   const int n = in.family->size();
   nlopt::opt opt(algorithm, n);
-  opt.set_lower_bounds(in.family->lower());
-  opt.set_upper_bounds(in.family->upper());
+  std::vector<double> lower = in.family->lower(), upper = in.family->upper();
+  if (algorithm == nlopt::GN_ISRES && in.global_box_fraction < 1.0) {
+    for (int i = 0; i < n; ++i) {
+      const double r = in.global_box_fraction * (upper[i] - lower[i]);
+      const double lo = std::max(lower[i], x[i] - r), hi = std::min(upper[i], x[i] + r);
+      lower[i] = lo;
+      upper[i] = hi;
+    }
+  }
+  opt.set_lower_bounds(lower);
+  opt.set_upper_bounds(upper);
   NloptData data{state, simulate_always, budget, &opt};
   opt.set_min_objective(NloptObjective, &data);
   opt.add_inequality_mconstraint(NloptConstraints, &data,

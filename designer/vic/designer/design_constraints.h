@@ -65,7 +65,8 @@ class DesignConstraints {
 
   /// g(x) for the decision vector x (family.size() values) into g (size()).
   void Evaluate(const double* x, double* g) const;
-  /// The same for a schedule of the family, on double or on the
+  /// The same for a schedule of the family (or one with fewer harmonics),
+  /// on double or on the
   /// refinement's ceres::Jet<double, kJacobianLanes> (instantiated for
   /// those two): each constraint is its run's worst sample, chosen by value,
   /// so its derivative is that sample's.

@@ -76,11 +76,17 @@ struct DesignBounds {
   double max_relative_coupling = 0.5;
 };
 
-/// Terms of the objective besides the tracking error. The objective is
-///   J = sum_s w_s mean_k ( |e(t_k)|^2 + w_f |f - f_hat|^2 + w_tau |tau|^2 )
-/// over the samples t_k of scenario s, in m^2; it is reported as sqrt(J) in m
-/// (a weighted RMS foot error when w_f = w_tau = 0).
+/// Terms and weights of the objective. The objective is
+///   J = sum_s w_s mean_k w_p(t_k) ( |e(t_k)|^2 + w_f |f - f_hat|^2 + w_tau |tau|^2 )
+/// over the samples t_k of scenario s, in m^2, with w_p = 1 in swing and
+/// stance_weight in stance; it is reported as sqrt(J) in m (a weighted RMS
+/// foot error when w_f = w_tau = 0).
 struct ObjectiveWeights {
+  /// w_p in the stance phase (dimensionless, >= 0; swing counts 1). Below 1
+  /// for a problem where the swing path must be tracked precisely (foot
+  /// placement) while in stance the foot may yield to the ground: there the
+  /// desired path runs into the terrain and following it is not the aim.
+  double stance_weight = 1.0;
   /// w_f: weight of the force-estimate error, m^2/N^2 (0 = not counted).
   double force_error_m2_per_N2 = 0.0;
   /// w_tau: weight of the joint torque (effort), m^2/(N m)^2 (0 = not counted).

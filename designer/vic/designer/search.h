@@ -71,6 +71,12 @@ struct SearchInput {
   /// incumbent. At least one.
   std::vector<std::vector<double>> starts;
   bool global = true, local = true, refine = true;
+  /// The global stage searches the box around its start whose half-width is
+  /// this fraction of each variable's range (clipped to the bounds); 1 = the
+  /// whole box. A variable search that starts from the constant optimum
+  /// explores near it: random points of the whole 46-dimensional box almost
+  /// never satisfy C4 (measured: none of 10599 for the default problem).
+  double global_box_fraction = 1.0;
   std::string label;  ///< for progress reports
 };
 
