@@ -9,8 +9,15 @@ add_library(vic_io
   model_report.cc
   schedule_io.cc
   verify_report.cc
+  design_problem_yaml.cc
+  design_export.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/default_design_problem.cc
 )
+# The default design problem, built in so that `vic design` runs anywhere.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/default_design.yaml)
+file(READ ${PROJECT_SOURCE_DIR}/data/default_design.yaml VIC_DEFAULT_DESIGN_YAML)
+configure_file(default_design_problem.cc.in ${CMAKE_CURRENT_BINARY_DIR}/default_design_problem.cc @ONLY)
 target_include_directories(vic_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vic_io
-  PUBLIC vic_core vic_sim yaml-cpp nlohmann_json::nlohmann_json
+  PUBLIC vic_designer vic_core vic_sim yaml-cpp nlohmann_json::nlohmann_json
   PRIVATE vic_warnings OpenSSL::Crypto)
