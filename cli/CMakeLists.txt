@@ -3,8 +3,10 @@ add_executable(vic
   cmd_model.cc
   cmd_simulate.cc
   cmd_verify.cc
+  cmd_design.cc
+  cmd_export.cc
 )
 target_compile_definitions(vic PRIVATE VIC_VERSION="${PROJECT_VERSION}")
-target_link_libraries(vic PRIVATE vic_io vic_sim vic_core CLI11::CLI11 vic_warnings)
+target_link_libraries(vic PRIVATE vic_io vic_designer vic_sim vic_core CLI11::CLI11 vic_warnings)
 # The binary lands at the top of the build tree: build/vic.
 set_target_properties(vic PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

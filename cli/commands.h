@@ -22,5 +22,7 @@ int& ExitCode();
 void RegisterModelCommand(CLI::App& app);
 void RegisterSimulateCommand(CLI::App& app);
 void RegisterVerifyCommand(CLI::App& app);
+void RegisterDesignCommand(CLI::App& app);
+void RegisterExportCommand(CLI::App& app);
 
 }  // namespace vic::cli

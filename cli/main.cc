@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
   vic::cli::RegisterModelCommand(app);
   vic::cli::RegisterSimulateCommand(app);
   vic::cli::RegisterVerifyCommand(app);
+  vic::cli::RegisterDesignCommand(app);
+  vic::cli::RegisterExportCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,123 @@
+// `vic export`: turn a schedule file into what a robot needs (a gain table
+// CSV at a chosen rate, a controller parameter file, a C header) and a
+// certificate saying how it was checked: the certifier of `vic verify` and
+// validation runs of a design problem's scenarios.
+#include <algorithm>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "vic/designer/acceptance.h"
+#include "vic/designer/objective.h"
+#include "vic/designer/thread_pool.h"
+#include "vic/io/atomic_file.h"
+#include "vic/io/design_export.h"
+#include "vic/io/design_problem_yaml.h"
+#include "vic/io/input_error.h"
+#include "vic/io/schedule_io.h"
+
+#ifndef VIC_VERSION
+#define VIC_VERSION "unknown"
+#endif
+
+namespace vic::cli {
+namespace {
+
+struct ExportArgs {
+  std::string schedule_file;
+  std::optional<double> rate_Hz;
+  std::string out;
+  std::vector<std::string> formats = {"all"};
+  std::string problem_file;  // empty: the built-in default problem
+  bool force = false;
+  bool allow_uncertified = false;
+};
+
+void RunExport(const ExportArgs& a) {
+  const ImpedanceSchedule s = io::LoadScheduleYaml(a.schedule_file);
+  const std::string problem_source = a.problem_file.empty() ? io::kDefaultDesignProblemName : a.problem_file;
+  const design::DesignProblem problem =
+      a.problem_file.empty() ? io::DefaultDesignProblem() : io::LoadDesignProblemYaml(a.problem_file);
+  const double rate = a.rate_Hz ? *a.rate_Hz : problem.export_rate_Hz;
+  (void)io::GainTableRows(s, rate);  // a bad --rate is reported before any work
+  const io::ExportPaths paths = io::ExportPathsForPrefix(a.out);
+  const std::vector<std::string> selected = paths.Selected(a.formats);
+  for (const std::string& p : selected) io::CheckWritable(p, a.force);
+
+  TrajectoryProfile profile;
+  std::string why;
+  if (!ComputeTrajectoryProfile(problem.leg, CycloidGait(problem.gait), problem.trajectory_step_s,
+                                &profile, &why)) {
+    throw io::InputError(problem_source, "gait", why);
+  }
+  design::ThreadPool pool(problem.search.threads);
+  const design::TrackingObjective validation(problem, 0.0, &pool);
+  design::Assessment assessment;
+  try {
+    assessment = design::Assess(problem, s, profile, validation, a.schedule_file);
+  } catch (const std::invalid_argument& e) {
+    throw io::InputError(problem_source, "scenarios", e.what());
+  }
+  std::cout << "schedule: " << a.schedule_file << "\n"
+            << "checked against: " << problem_source << " (leg '" << problem.leg.name << "', eps "
+            << problem.eps << ", " << problem.scenarios.size() << " validation scenarios)\n"
+            << "verdict: " << (assessment.accepted() ? "CERTIFIED" : "NOT CERTIFIED") << "\n";
+  for (const std::string& r : assessment.reasons) std::cout << "  - " << r << "\n";
+  if (!assessment.accepted() && !a.allow_uncertified) {
+    std::cerr << "vic: error: the schedule is NOT CERTIFIED (reasons above); nothing was written. "
+                 "--allow-uncertified writes the exports anyway, marked NOT CERTIFIED.\n";
+    ExitCode() = kViolated;
+    return;
+  }
+  std::vector<sim::Scenario> scenarios;
+  for (const design::DesignScenario& d : problem.scenarios) scenarios.push_back(d.scenario);
+  const io::ExportRecord record =
+      io::MakeExportRecord(problem, assessment, scenarios, std::string("vic ") + VIC_VERSION,
+                           a.schedule_file, problem_source);
+  for (const std::string& w : io::WriteExports(paths, a.formats, s, rate, record, a.force)) {
+    std::cout << "wrote " << w << "\n";
+  }
+  if (!assessment.accepted()) {
+    std::cerr << "vic: WARNING: the exported schedule is NOT CERTIFIED; every file says so.\n";
+    ExitCode() = kViolated;
+    return;
+  }
+  ExitCode() = kOk;
+}
+
+}  // namespace
+
+void RegisterExportCommand(CLI::App& app) {
+  auto args = std::make_shared<ExportArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "export",
+      "Export a schedule for a robot: PREFIX.csv (gain table at --rate over one period), "
+      "PREFIX_params.yaml (controller parameter file), PREFIX.h (C constant arrays), "
+      "PREFIX_certificate.json (conditions, eps, method, margins and their times, the SHA-256 of "
+      "the table, validation metrics) and PREFIX.yaml (the schedule itself). The schedule is "
+      "certified and validated against a design problem's leg, gait and scenarios. Exit codes: "
+      "0 certified and written; 1 not certified (nothing written unless --allow-uncertified); 2 "
+      "bad input or an output that exists without --force.");
+  cmd->add_option("schedule", args->schedule_file, "schedule YAML file (as vic verify reads)")
+      ->required();
+  cmd->add_option("--rate", args->rate_Hz,
+                  "gain table rate in Hz; rate * period must be whole (default: the problem's "
+                  "export_rate_Hz, 500)");
+  cmd->add_option("--out", args->out, "output prefix")->required();
+  cmd->add_option("--format", args->formats,
+                  "what to write: all, or any of schedule, csv, yaml, header, certificate")
+      ->check(CLI::IsMember({"all", "schedule", "csv", "yaml", "header", "certificate"}))
+      ->capture_default_str();
+  cmd->add_option("--problem", args->problem_file,
+                  "design problem whose leg, gait, eps, limits and scenarios the schedule is "
+                  "checked against (default: the built-in data/default_design.yaml)");
+  cmd->add_flag("--force", args->force, "overwrite existing output files");
+  cmd->add_flag("--allow-uncertified", args->allow_uncertified,
+                "write even if the schedule is not certified (marked NOT CERTIFIED, exit code 1)");
+  cmd->callback([args] { RunExport(*args); });
+}
+
+}  // namespace vic::cli
