@@ -1,0 +1,371 @@
+// Tests of the exports (io/design_export.h) and of `vic design` and `vic
+// export` as a user runs them: every format round-trips, the exported table
+// re-verifies, the certificate's SHA-256 is the CSV's, the C header is C,
+// an infeasible problem ends with the binding constraints and exit code 1
+// and writes nothing, and nothing is overwritten without --force.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "test_support.h"
+#include "vic/designer/acceptance.h"
+#include "vic/designer/objective.h"
+#include "vic/designer/thread_pool.h"
+#include "vic/gain_table.h"
+#include "vic/io/design_export.h"
+#include "vic/io/design_problem_yaml.h"
+#include "vic/io/input_error.h"
+#include "vic/io/schedule_io.h"
+#include "vic/io/yaml_util.h"
+
+namespace vic::io {
+namespace {
+
+using testing::ReadText;
+using testing::TempDir;
+using testing::WriteText;
+
+const std::string kVic = std::string(VIC_BINARY_DIR) + "/vic";
+
+// The reduced problem of designer_test (0.4 s on stiff ground).
+const char* const kReducedProblem = R"(
+name: reduced test problem
+leg:
+  name: test leg
+  links:
+    hip: {length_m: 0.15, mass_kg: 1.0}
+    thigh: {length_m: 0.32, mass_kg: 0.4}
+    calf: {length_m: 0.32, mass_kg: 0.4}
+  torque_limit_Nm: [15, 15, 15]
+gait: {period_s: 1.0, swing_s: 0.25, x_start_m: -0.1, x_end_m: 0.1, z_stance_m: -0.482,
+       height_m: 0.15, y_m: -0.15}
+family: {harmonics: 1}
+eps: 1.0e-3
+limits: {max_torque_Nm: 14, peak_contact_force_N: 18}
+start: {H_kg: 0.2, D_N_s_per_m: 24, K_N_per_m: 8000, alpha_per_s: 5}
+scenarios:
+  - name: ground
+    controller_model: {mass_scale: [0.8, 1.2, 0.8]}
+    environment: {kind: ground, ground: [{stiffness_N_per_m: 9000, height_m: -0.479}]}
+    controller: {rate_Hz: 500, torque_limits: true}
+    integration: {duration_s: 0.4, dt_s: 1.0e-4, initial_position_error_m: [0.002, 0, 0.002]}
+search: {global_evaluations: 20, local_evaluations: 40, refinement_iterations: 4}
+)";
+
+design::DesignProblem ReducedProblem() {
+  return ReadDesignProblem(YamlNode::LoadString(kReducedProblem, "reduced.yaml"));
+}
+
+// A schedule of the paper leg's family that passes every check of the
+// reduced problem: H inside Assumption 3's band, stiff, slowly varying.
+ImpedanceSchedule GoodSchedule(bool full) {
+  ImpedanceSchedule s = ConstantSchedule(Vector3d(0.2, 0.21, 0.22).asDiagonal(),
+                                         Vector3d(30, 32, 34).asDiagonal(),
+                                         Vector3d(8000, 8100, 8200).asDiagonal(), 5, 2 * M_PI);
+  s.H.cos_coeff = {0.01 * Matrix3d::Identity()};
+  s.H.sin_coeff = {Matrix3d::Zero()};
+  s.D.cos_coeff = {Matrix3d::Zero()};
+  s.D.sin_coeff = {Vector3d(1, 2, 3).asDiagonal()};
+  s.K.cos_coeff = {Vector3d(300, 200, 100).asDiagonal()};
+  s.K.sin_coeff = {Matrix3d::Zero()};
+  if (full) {
+    s.K.constant(0, 1) = s.K.constant(1, 0) = 150.0;
+    s.D.constant(1, 2) = s.D.constant(2, 1) = -0.5;
+  }
+  return s;
+}
+
+ExportRecord Record(const design::DesignProblem& p, const ImpedanceSchedule& s, design::ThreadPool* pool) {
+  TrajectoryProfile profile;
+  std::string why;
+  EXPECT_TRUE(ComputeTrajectoryProfile(p.leg, CycloidGait(p.gait), p.trajectory_step_s, &profile, &why));
+  const design::TrackingObjective validation(p, 0.0, pool);
+  const design::Assessment a = design::Assess(p, s, profile, validation, "test schedule");
+  std::vector<sim::Scenario> scenarios;
+  for (const auto& d : p.scenarios) scenarios.push_back(d.scenario);
+  return MakeExportRecord(p, a, scenarios, "vic test", "test schedule", "reduced.yaml");
+}
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+RunResult Vic(const std::string& args, const TempDir& dir) {
+  const std::string err_path = dir / "stderr.txt";
+  const std::string command = kVic + " " + args + " 2>" + err_path;
+  RunResult r;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buffer;
+  size_t n;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.err = ReadText(err_path);
+  std::filesystem::remove(err_path);
+  return r;
+}
+
+// ---------------------------------------------------------------------------
+
+TEST(Sha256, KnownAnswers) {
+  // FIPS 180-2 test vectors.
+  EXPECT_EQ(Sha256Hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(Sha256Hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+}
+
+TEST(GainTableRows, AreRateTimesPeriodAndMustBeWhole) {
+  const ImpedanceSchedule s = GoodSchedule(false);
+  EXPECT_EQ(GainTableRows(s, 500.0), 500);
+  EXPECT_EQ(GainTableRows(s, 1000.0), 1000);
+  EXPECT_THROW(GainTableRows(s, 333.3), InputError);
+  EXPECT_THROW(GainTableRows(s, 0.0), InputError);
+}
+
+class Exports : public ::testing::TestWithParam<bool> {};
+
+TEST_P(Exports, EveryFormatRoundTrips) {
+  const bool full = GetParam();
+  const design::DesignProblem p = ReducedProblem();
+  design::ThreadPool pool(2);
+  const ImpedanceSchedule s = GoodSchedule(full);
+  const ExportRecord record = Record(p, s, &pool);
+  ASSERT_TRUE(record.assessment.accepted()) << record.assessment.reasons.front();
+  TempDir dir(std::string("exports_") + (full ? "full" : "diag"));
+  const ExportPaths paths = ExportPathsForPrefix(dir / "gains");
+  const std::vector<std::string> written = WriteExports(paths, {"all"}, s, 250.0, record, false);
+  ASSERT_EQ(written.size(), 5u);
+
+  // The schedule file reads back to the same coefficients, bit for bit.
+  const ImpedanceSchedule back = LoadScheduleYaml(paths.schedule_yaml);
+  EXPECT_EQ(back.omega_rad_per_s, s.omega_rad_per_s);
+  EXPECT_EQ(back.alpha, s.alpha);
+  EXPECT_EQ(back.K.constant, s.K.constant);
+  EXPECT_EQ(back.D.sin_coeff[0], s.D.sin_coeff[0]);
+  EXPECT_EQ(back.H.cos_coeff[0], s.H.cos_coeff[0]);
+
+  // The CSV holds the schedule at t_k = k / 250 Hz, exactly.
+  const GainTableFile csv = LoadGainTableCsv(paths.table_csv, std::nullopt);
+  ASSERT_EQ(csv.table.time_s.size(), 250u);
+  EXPECT_TRUE(csv.closing_row_dropped);
+  EXPECT_EQ(csv.table.alpha, s.alpha);
+  for (int k : {0, 1, 77, 249}) {
+    const double t = k * s.period_s() / 250;
+    EXPECT_EQ(csv.table.time_s[k], t);
+    EXPECT_EQ(csv.table.K[k], s.K.Evaluate(s.omega_rad_per_s, t)) << k;
+    EXPECT_EQ(csv.table.D[k], s.D.Evaluate(s.omega_rad_per_s, t)) << k;
+  }
+
+  // The robot parameter file and the C header hold the CSV's numbers.
+  const RobotGainTable params = ParseRobotParamsYaml(ReadText(paths.params_yaml), paths.params_yaml);
+  const RobotGainTable header = ParseGainTableHeader(ReadText(paths.c_header), paths.c_header);
+  const std::string csv_sha = Sha256Hex(ReadText(paths.table_csv));
+  for (const RobotGainTable* t : {&params, &header}) {
+    EXPECT_TRUE(t->certified);
+    EXPECT_EQ(t->rate_Hz, 250.0);
+    EXPECT_EQ(t->period_s, s.period_s());
+    EXPECT_EQ(t->alpha_per_s, s.alpha);
+    EXPECT_EQ(t->full, full);
+    EXPECT_EQ(t->table_sha256, csv_sha);
+    ASSERT_EQ(t->rows(), 250);
+    for (int k = 0; k < 250; ++k) {
+      ASSERT_EQ(t->H[k], csv.table.H[k]) << k;
+      ASSERT_EQ(t->D[k], csv.table.D[k]) << k;
+      ASSERT_EQ(t->K[k], csv.table.K[k]) << k;
+    }
+  }
+
+  // The certificate: verdicts, eps, margins and times, the table's SHA-256
+  // and those of the other files, the validation metrics.
+  const CertificateSummary c = ParseCertificateJson(ReadText(paths.certificate_json), paths.certificate_json);
+  EXPECT_TRUE(c.certified);
+  EXPECT_EQ(c.status, "certified");
+  EXPECT_EQ(c.eps, p.eps);
+  EXPECT_EQ(c.condition_set, "rederived");
+  EXPECT_EQ(c.table_sha256, csv_sha);
+  EXPECT_EQ(c.rows, 250);
+  ASSERT_EQ(c.conditions.size(), record.assessment.results.size());
+  for (std::size_t i = 0; i < c.conditions.size(); ++i) {
+    const ConditionResult& r = record.assessment.results[i];
+    EXPECT_EQ(c.conditions[i].id, ConditionName(r.id));
+    EXPECT_EQ(c.conditions[i].verdict, VerdictName(r.verdict));
+    EXPECT_EQ(c.conditions[i].worst_margin, r.worst_margin);
+    EXPECT_EQ(c.conditions[i].worst_margin_time_s, r.worst_margin_time_s);
+  }
+  ASSERT_EQ(c.validation.size(), 1u);
+  EXPECT_TRUE(c.validation[0].ok);
+  EXPECT_EQ(c.validation[0].rms_error_m, record.assessment.validation.runs[0].rms_error_m);
+  EXPECT_EQ(c.validation[0].peak_contact_force_N, record.assessment.validation.runs[0].peak_contact_force_N);
+  EXPECT_EQ(c.validation_objective_m, record.assessment.validation.objective_m());
+  EXPECT_EQ(c.files["schedule"]["sha256"], Sha256Hex(ReadText(paths.schedule_yaml)));
+  EXPECT_EQ(c.files["robot_params"]["sha256"], Sha256Hex(ReadText(paths.params_yaml)));
+  EXPECT_EQ(c.files["c_header"]["sha256"], Sha256Hex(ReadText(paths.c_header)));
+}
+
+INSTANTIATE_TEST_SUITE_P(DiagonalAndFull, Exports, ::testing::Values(false, true));
+
+TEST(Exports, TheExportedTableReverifies) {
+  const design::DesignProblem p = ReducedProblem();
+  design::ThreadPool pool(2);
+  const ImpedanceSchedule s = GoodSchedule(false);
+  TempDir dir("reverify");
+  const ExportPaths paths = ExportPathsForPrefix(dir / "gains");
+  WriteExports(paths, {"csv"}, s, 500.0, Record(p, s, &pool), false);
+  EXPECT_EQ(dir.Files(), std::vector<std::string>{"gains.csv"});
+  // As `vic verify --table` does: fit, then certify the interpolant.
+  const GainTableFile f = LoadGainTableCsv(paths.table_csv, std::nullopt);
+  GainTableFit fit;
+  std::string why;
+  ASSERT_TRUE(FitGainTable(f.table, GainTableFitOptions{}, &fit, &why)) << why;
+  EXPECT_TRUE(fit.tolerance_met);
+  EXPECT_EQ(fit.harmonics, 1);
+  CertifierOptions o;
+  o.eps = p.eps;
+  for (const ConditionResult& r : CertifySchedule(fit.schedule, ConditionSet::kRederived, o))
+    EXPECT_EQ(r.verdict, Verdict::kCertified) << ConditionName(r.id);
+}
+
+TEST(Exports, TheHeaderIsC) {
+  const design::DesignProblem p = ReducedProblem();
+  design::ThreadPool pool(1);
+  const ImpedanceSchedule s = GoodSchedule(true);
+  TempDir dir("header");
+  const ExportPaths paths = ExportPathsForPrefix(dir / "gains");
+  WriteExports(paths, {"header"}, s, 100.0, Record(p, s, &pool), false);
+  const std::string c = dir / "use.c";
+  WriteText(c, "#include \"gains.h\"\n"
+               "double k(int tick) { return vic_gain_table_K_N_per_m[tick % VIC_GAIN_TABLE_ROWS][0]; }\n"
+               "int certified(void) { return VIC_GAIN_TABLE_CERTIFIED; }\n");
+  const std::string command = "cc -std=c99 -Wall -Werror -pedantic -c " + c + " -o " + (dir / "use.o") + " 2>&1";
+  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+}
+
+TEST(Exports, AnUncertifiedScheduleSaysSoInEveryFile) {
+  const design::DesignProblem p = ReducedProblem();
+  design::ThreadPool pool(1);
+  const ImpedanceSchedule s = PaperSchedule();  // period 4 s, H far below Assumption 3
+  const ExportRecord record = Record(p, s, &pool);
+  ASSERT_FALSE(record.assessment.accepted());
+  TempDir dir("uncertified");
+  const ExportPaths paths = ExportPathsForPrefix(dir / "paper");
+  WriteExports(paths, {"all"}, s, 10.0, record, false);
+  for (const std::string& f : {paths.schedule_yaml, paths.table_csv, paths.params_yaml, paths.c_header})
+    EXPECT_NE(ReadText(f).find("NOT CERTIFIED"), std::string::npos) << f;
+  EXPECT_FALSE(ParseRobotParamsYaml(ReadText(paths.params_yaml), "").certified);
+  EXPECT_FALSE(ParseGainTableHeader(ReadText(paths.c_header), "").certified);
+  const CertificateSummary c = ParseCertificateJson(ReadText(paths.certificate_json), "");
+  EXPECT_FALSE(c.certified);
+  EXPECT_EQ(c.status, "NOT CERTIFIED");
+}
+
+TEST(Exports, NothingIsOverwrittenWithoutForce) {
+  const design::DesignProblem p = ReducedProblem();
+  design::ThreadPool pool(1);
+  const ImpedanceSchedule s = GoodSchedule(false);
+  const ExportRecord record = Record(p, s, &pool);
+  TempDir dir("overwrite");
+  const ExportPaths paths = ExportPathsForPrefix(dir / "gains");
+  WriteText(paths.c_header, "precious");
+  EXPECT_THROW(WriteExports(paths, {"all"}, s, 500.0, record, false), InputError);
+  // Refused before writing anything: no other file appeared.
+  EXPECT_EQ(dir.Files(), std::vector<std::string>{"gains.h"});
+  EXPECT_EQ(ReadText(paths.c_header), "precious");
+  WriteExports(paths, {"all"}, s, 500.0, record, true);
+  EXPECT_NE(ReadText(paths.c_header), "precious");
+}
+
+TEST(Readers, NameTheFileAndFieldOfBadInput) {
+  try {
+    ParseRobotParamsYaml("vic_gain_schedule: {format_version: 1, certified: true, rate_Hz: -5}", "p.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("p.yaml: vic_gain_schedule.rate_Hz"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(ParseCertificateJson("{\"format\": \"vic-certificate\"", "c.json"), InputError);
+  EXPECT_THROW(ParseGainTableHeader("#define VIC_GAIN_TABLE_ROWS 3\n", "g.h"), InputError);
+}
+
+// ---------------------------------------------------------------------------
+// The command line.
+
+TEST(DesignCli, DesignsCertifiesAndExportsAReducedProblemThatReverifies) {
+  TempDir dir("design_cli");
+  const std::string problem = dir / "reduced.yaml";
+  WriteText(problem, kReducedProblem);
+  const std::string out = dir / "out";
+  const RunResult r = Vic("design " + problem + " --out " + out, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("ratio variable / constant"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("paper Table 1 schedule: INFEASIBLE"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("[variable] refinement"), std::string::npos) << r.err;  // progress
+  for (const char* f : {"schedule.yaml", "gain_table.csv", "robot_params.yaml", "gain_table.h",
+                        "certificate.json", "constant_schedule.yaml", "report.txt", "schedule.png",
+                        "margins.png", "validation.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
+  }
+  // `vic verify` re-certifies the exported schedule file and table.
+  RunResult v = Vic("verify " + out + "/schedule.yaml --eps 0.001", dir);
+  EXPECT_EQ(v.exit_code, 0) << v.out << v.err;
+  v = Vic("verify --table " + out + "/gain_table.csv --eps 0.001", dir);
+  EXPECT_EQ(v.exit_code, 0) << v.out << v.err;
+  // The certificate's table digest is the CSV's.
+  const CertificateSummary c = ParseCertificateJson(ReadText(out + "/certificate.json"), "");
+  EXPECT_EQ(c.table_sha256, Sha256Hex(ReadText(out + "/gain_table.csv")));
+  EXPECT_TRUE(c.certified);
+  // `vic export` of the designed schedule against the same problem.
+  const RunResult e = Vic("export " + out + "/schedule.yaml --rate 1000 --out " + (dir / "again") +
+                              " --problem " + problem + " --format csv --format header",
+                          dir);
+  EXPECT_EQ(e.exit_code, 0) << e.out << e.err;
+  EXPECT_EQ(ParseGainTableHeader(ReadText(dir / "again.h"), "").rows(), 1000);
+  EXPECT_FALSE(std::filesystem::exists(dir / "again_params.yaml"));
+  // A second run refuses to overwrite, before searching.
+  const RunResult again = Vic("design " + problem + " --out " + out + " --quiet", dir);
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.err.find("exists"), std::string::npos) << again.err;
+}
+
+TEST(DesignCli, AnInfeasibleProblemNamesTheBindingConstraintsAndWritesNothing) {
+  TempDir dir("design_cli_infeasible");
+  std::string text = kReducedProblem;
+  text.replace(text.find("eps: 1.0e-3"), 11, "eps: 1.0e-3\nbounds: {H_kg: [0.01, 0.05]}");
+  text.replace(text.find("H_kg: 0.2,"), 10, "H_kg: 0.05,");
+  const std::string problem = dir / "infeasible.yaml";
+  WriteText(problem, text);
+  const RunResult r = Vic("design " + problem + " --out " + (dir / "out") + " --quiet", dir);
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find("infeasible"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("A3.lower"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("bounds.H_kg upper"), std::string::npos) << r.err;
+  EXPECT_TRUE(std::filesystem::is_empty(dir / "out"));
+}
+
+TEST(ExportCli, RefusesAnUncertifiedScheduleUnlessAllowed) {
+  TempDir dir("export_cli");
+  const std::string problem = dir / "reduced.yaml";
+  WriteText(problem, kReducedProblem);
+  const std::string paper = std::string(VIC_SOURCE_DIR) + "/data/paper_schedule.yaml";
+  RunResult r = Vic("export " + paper + " --rate 10 --out " + (dir / "paper") + " --problem " + problem, dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("A3.lower"), std::string::npos) << r.out;
+  EXPECT_EQ(dir.Files(), std::vector<std::string>{"reduced.yaml"});
+  r = Vic("export " + paper + " --rate 10 --out " + (dir / "paper") + " --problem " + problem +
+              " --allow-uncertified",
+          dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("NOT CERTIFIED"), std::string::npos) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "paper_certificate.json"));
+  r = Vic("export " + paper + " --rate 3.3 --out " + (dir / "x") + " --problem " + problem, dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--rate"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace vic::io
