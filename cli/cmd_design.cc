@@ -245,9 +245,16 @@ void RunDesign(const DesignArgs& a) {
       io::MakeExportRecord(problem, r.variable.assessment, scenarios,
                            std::string("vic ") + VIC_VERSION, "vic design (" + source + ")", source);
   record.design = DesignJson(problem, r);
-  std::vector<std::string> written =
-      io::WriteExports(exports, {"all"}, r.variable.assessment.schedule, problem.export_rate_Hz,
-                       record, a.force);
+  std::vector<std::string> written;
+  if (!a.no_plots) {
+    // First: gnuplot is the likeliest to fail, and then nothing else is written.
+    io::WriteDesignPlots(a.out, problem, r, a.force);
+    for (const std::string& p : io::DesignPlotPaths(a.out)) written.push_back(p);
+  }
+  for (const std::string& w : io::WriteExports(exports, {"all"}, r.variable.assessment.schedule,
+                                               problem.export_rate_Hz, record, a.force)) {
+    written.push_back(w);
+  }
   if (r.constant && r.constant->feasible) {
     io::WriteScheduleYaml(constant_path, r.constant->assessment.schedule, a.force,
                           "The best constant-gain schedule found by the same search (vic design, " +
@@ -256,10 +263,6 @@ void RunDesign(const DesignArgs& a) {
   }
   io::WriteFileAtomically(report_path, report, a.force);
   written.push_back(report_path);
-  if (!a.no_plots) {
-    io::WriteDesignPlots(a.out, problem, r, a.force);
-    for (const std::string& p : io::DesignPlotPaths(a.out)) written.push_back(p);
-  }
   for (const std::string& w : written) std::cout << "wrote " << w << "\n";
   if (!accepted) {
     std::cerr << "vic: WARNING: the exported schedule is NOT CERTIFIED; every file says so.\n";

@@ -37,10 +37,11 @@ gait:
   y_m: -0.15
   stance: return
 
-# The schedules searched: H, D, K with 2 harmonics of the gait frequency,
-# diagonal coefficients; alpha constant. 46 decision variables.
+# The schedules searched: H, D, K with one harmonic of the gait frequency,
+# diagonal coefficients; alpha constant. 28 decision variables (2 harmonics:
+# 46, which the same budgets search less well).
 family:
-  harmonics: 2
+  harmonics: 1
   structure: diagonal
 
 # The search box: the mean (constant) diagonal entries of H, D, K and alpha
@@ -111,9 +112,9 @@ scenarios:
 
 search:
   seed: 1
-  global_evaluations: 200   # NLopt GN_ISRES, simulated candidates
+  global_evaluations: 100   # NLopt GN_ISRES, simulated candidates
   local_evaluations: 200    # NLopt LN_COBYLA
-  refinement_iterations: 20 # Ceres Levenberg-Marquardt
+  refinement_iterations: 10 # Ceres Levenberg-Marquardt
   design_dt_s: 1.0e-3       # the search's step: 0.4 % from dt = 1e-4 on the objective
 
 acceptance:

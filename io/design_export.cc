@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <future>
 #include <sstream>
@@ -34,6 +35,22 @@ std::string Exact(double v) {
   char b[40];
   std::snprintf(b, sizeof b, "%.17g", v);
   return b;
+}
+
+// Labels without underscores: the plot's panel titles and keys are gnuplot
+// enhanced text, where "_" makes a subscript of the next character.
+std::string PlotText(std::string t) {
+  const std::pair<const char*, const char*> words[] = {
+      {"lambda_min", "\xce\xbbmin"}, {"lambda_max", "\xce\xbbmax"}, {"M_e", "Me"}, {"f_hat", "f-hat"}};
+  for (const auto& w : words) {
+    for (std::size_t p = t.find(w.first); p != std::string::npos; p = t.find(w.first, p)) {
+      t.replace(p, std::strlen(w.first), w.second);
+    }
+  }
+  std::replace(t.begin(), t.end(), '_', '-');
+  // WritePlotPng's quoting of a ' inside a label is not one gnuplot reads.
+  std::replace(t.begin(), t.end(), '\'', '"');
+  return t;
 }
 
 std::string Short(double v) {
@@ -547,8 +564,8 @@ PlotPanel SchedulePanel(int m, const design::DesignResult& r, const TrajectoryPr
   if (r.constant && r.constant->feasible) add(r.constant->assessment.schedule, "constant", "lines dt 2");
   if (m == 0) {
     PlotSeries lo, hi;
-    lo.label = "lambda_min(M_e) (Assumption 3)";
-    hi.label = "lambda_max(M_e) (Assumption 3)";
+    lo.label = PlotText("lambda_min(M_e), Assumption 3");
+    hi.label = PlotText("lambda_max(M_e), Assumption 3");
     lo.style = hi.style = "lines lc rgb 'gray' dt 3";
     for (int j = 0; j < profile.samples(); ++j) {
       lo.x.push_back(profile.step_s * j);
@@ -580,10 +597,10 @@ void WriteDesignPlots(const std::string& dir, const design::DesignProblem& probl
   const Matrix3d X = gains.empty() ? Matrix3d(0.01 * Matrix3d::Identity()) : gains.front();
   for (const ConditionResult& c : r.variable.assessment.results) {
     PlotPanel p;
-    p.title = std::string(ConditionName(c.id)) + ": " + ConditionFormula(c.id) + " - " +
-              VerdictName(c.verdict) + " (" + MethodName(c.method) + ")";
+    p.title = PlotText(std::string(ConditionName(c.id)) + ": " + ConditionFormula(c.id) + " - " +
+                       VerdictName(c.verdict) + " (" + MethodName(c.method) + ")");
     p.xlabel = "t (s)";
-    p.ylabel = std::string("lambda_min - eps (") + ConditionUnit(c.id) + ")";
+    p.ylabel = PlotText(std::string("lambda_min - eps (") + ConditionUnit(c.id) + ")");
     PlotSeries curve, zero;
     curve.label = "designed schedule";
     MarginCurve(r.variable.assessment.schedule, &r.profile, X, c, kPlotPoints, &curve.x, &curve.y);
@@ -597,7 +614,9 @@ void WriteDesignPlots(const std::string& dir, const design::DesignProblem& probl
     margins.push_back(p);
   }
 
-  // 3. The validation runs: designed, best constant, the paper's Table 1.
+  // 3. The validation runs: designed against best constant, scenario by
+  // scenario; then the paper's Table 1 on its own scale (it diverges or
+  // flails by hundreds of mm, which would flatten the others).
   std::vector<PlotPanel> validation;
   struct Who {
     const design::Assessment* a;
@@ -605,44 +624,55 @@ void WriteDesignPlots(const std::string& dir, const design::DesignProblem& probl
   };
   std::vector<Who> runs = {{&r.variable.assessment, "designed"}};
   if (r.constant && r.constant->feasible) runs.push_back({&r.constant->assessment, "best constant"});
-  runs.push_back({&r.paper, "paper Table 1"});
+  auto error_series = [](const design::Assessment& a, std::size_t i, const std::string& label) {
+    PlotSeries e;
+    if (i >= a.traces.size()) return e;
+    const design::Trace& trace = a.traces[i];
+    const design::ScenarioRun& run = a.validation.runs[i];
+    e.label = label + (run.ok ? " (rms " + Short(run.rms_error_m * 1e3) + " mm)"
+                              : " (stopped at " + Short(trace.empty() ? 0.0 : trace.back().t_s) + " s)");
+    for (const design::TraceSample& s : trace) {
+      e.x.push_back(s.t_s);
+      e.y.push_back((s.foot_m - s.desired_foot_m).norm() * 1e3);
+    }
+    return e;
+  };
+  PlotPanel paper;
+  paper.title = "paper Table 1 schedule: foot tracking error |e| (its own scale)";
+  paper.xlabel = "t (s)";
+  paper.ylabel = "|e| (mm)";
   for (std::size_t i = 0; i < problem.scenarios.size(); ++i) {
     const std::string name = problem.scenarios[i].scenario.name;
     PlotPanel error, force;
-    error.title = "scenario '" + name + "': foot tracking error |e|";
+    error.title = PlotText("scenario " + name + ": foot tracking error |e|");
     error.xlabel = "t (s)";
     error.ylabel = "|e| (mm)";
-    force.title = "scenario '" + name + "': contact force |f| and its estimate |f_hat|";
+    force.title = PlotText("scenario " + name + ": contact force |f| (solid) and its estimate |f_hat| (dashed)");
     force.xlabel = "t (s)";
     force.ylabel = "force (N)";
     bool contact = false;
     for (const Who& w : runs) {
+      error.series.push_back(error_series(*w.a, i, w.label));
       if (i >= w.a->traces.size()) continue;
-      const design::Trace& trace = w.a->traces[i];
-      const design::ScenarioRun& run = w.a->validation.runs[i];
-      PlotSeries e, f, fh;
-      e.label = w.label + (run.ok ? " (rms " + Short(run.rms_error_m * 1e3) + " mm)"
-                                  : " (diverged at " + Short(trace.empty() ? 0.0 : trace.back().t_s) + " s)");
+      PlotSeries f, fh;
       f.label = w.label + " |f|";
-      fh.label = w.label + " |f_hat|";
+      fh.label = PlotText(w.label + " |f_hat|");
       fh.style = "lines dt 2";
-      for (const design::TraceSample& s : trace) {
-        e.x.push_back(s.t_s);
-        e.y.push_back((s.foot_m - s.desired_foot_m).norm() * 1e3);
+      for (const design::TraceSample& s : w.a->traces[i]) {
         f.x.push_back(s.t_s);
         f.y.push_back(s.force_N.norm());
         fh.x.push_back(s.t_s);
         fh.y.push_back(s.force_hat_N.norm());
         contact = contact || s.force_N.norm() > 0.0;
       }
-      error.series.push_back(e);
-      if (w.a == &r.paper) continue;  // its diverging estimate would swamp the force scale
       force.series.push_back(f);
       force.series.push_back(fh);
     }
     validation.push_back(error);
     if (contact) validation.push_back(force);
+    paper.series.push_back(error_series(r.paper, i, PlotText(name)));
   }
+  validation.push_back(paper);
   // The three gnuplot runs are independent: run them side by side.
   auto schedule_job = std::async(std::launch::async, [&] {
     WritePlotPng(paths[0], "Designed schedule (solid) and best constant schedule (dashed): " + who,

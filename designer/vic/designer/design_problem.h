@@ -135,7 +135,7 @@ struct SearchOptions {
   /// Global stage (NLopt GN_ISRES): candidates simulated at most. Candidates
   /// that fail the cheap constraints (conditions, Assumption 3) are rejected
   /// without a simulation and do not count. 0 skips the stage.
-  int global_evaluations = 200;
+  int global_evaluations = 100;
   /// ISRES population; 0 = 2 (n + 1) for n decision variables, capped at 60.
   int global_population = 0;
   /// Local stage (NLopt LN_COBYLA): simulations at most. 0 skips it.
@@ -143,7 +143,7 @@ struct SearchOptions {
   /// Refinement (Ceres Levenberg-Marquardt on the tracking residuals, exact
   /// Jacobian by automatic differentiation through the simulator):
   /// iterations at most. 0 skips it.
-  int refinement_iterations = 30;
+  int refinement_iterations = 10;
   /// Worker threads, the caller included; 0 = all cores. Results do not
   /// depend on it.
   int threads = 0;
