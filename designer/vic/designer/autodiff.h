@@ -4,9 +4,11 @@
 namespace vic::design {
 
 /// Decision variables differentiated per simulation pass (the size of the
-/// ceres::Jet). 4 measured fastest per variable with the project's portable
-/// compiler flags (no -march): on this project's closed loop a Jet<double, 8>
-/// run cost about 4x a Jet<double, 4> run, a Jet<double, 28> run about 13x.
+/// ceres::Jet). Measured on the default problem's 2 s ground scenario at the
+/// design step (bench/designer_bench.cpp, BM_GroundScenarioOnJet, the
+/// project's portable flags, no -march): double 1.57 ms; Jet<double, 1>
+/// 4.07 ms; Jet<4> 14.0 ms (3.5 ms per lane); Jet<8> 59.9 ms (7.5 per lane);
+/// Jet<28> 163 ms (5.8 per lane). 4 is the cheapest per lane.
 inline constexpr int kJacobianLanes = 4;
 
 }  // namespace vic::design

@@ -1,0 +1,159 @@
+// The designer's costs: simulations per second of the default problem's
+// objective, one Jacobian of its tracking residuals, one evaluation of the
+// cheap constraints, a closed-loop run on Jets of several sizes (which sets
+// kJacobianLanes), and the whole default design (search, certification,
+// validation; the exports and plots of `vic design` come on top: measure
+// those with /usr/bin/time -v build/vic design).
+#include <benchmark/benchmark.h>
+
+#include <ceres/jet.h>
+
+#include "vic/designer/autodiff.h"
+#include "vic/designer/design_constraints.h"
+#include "vic/designer/designer.h"
+#include "vic/designer/objective.h"
+#include "vic/designer/schedule_family.h"
+#include "vic/designer/thread_pool.h"
+#include "vic/io/design_problem_yaml.h"
+#include "vic/sim/closed_loop.h"
+
+namespace {
+
+using vic::design::DesignProblem;
+
+const DesignProblem& Problem() {
+  static const DesignProblem p = vic::io::DefaultDesignProblem();
+  return p;
+}
+
+vic::ImpedanceSchedule Start(const DesignProblem& p) {
+  const vic::design::StartGains& s = *p.start;
+  return vic::ConstantSchedule(s.H_kg * vic::Matrix3d::Identity(), s.D_N_s_per_m * vic::Matrix3d::Identity(),
+                               s.K_N_per_m * vic::Matrix3d::Identity(), s.alpha_per_s,
+                               p.omega_rad_per_s());
+}
+
+double SimulatedSeconds(const DesignProblem& p) {
+  double total = 0.0;
+  for (const auto& d : p.scenarios) total += d.scenario.integration.duration_s;
+  return total;
+}
+
+// One objective evaluation of the default problem at the design step: all
+// its scenarios, in parallel on `threads` threads. Items are scenario runs.
+void BM_DefaultObjective(benchmark::State& state) {
+  const DesignProblem& p = Problem();
+  vic::design::ThreadPool pool(static_cast<int>(state.range(0)));
+  const vic::design::TrackingObjective objective(p, p.search.design_dt_s, &pool);
+  const vic::ImpedanceSchedule s = Start(p);
+  for (auto _ : state) benchmark::DoNotOptimize(objective.Evaluate(s));
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(p.scenarios.size()));
+  state.counters["sim_s_per_s"] = benchmark::Counter(
+      SimulatedSeconds(p) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.SetLabel("design dt " + std::to_string(p.search.design_dt_s) + " s, threads " +
+                 std::to_string(state.range(0)));
+}
+BENCHMARK(BM_DefaultObjective)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same at the scenarios' own step (validation, 1e-4 s).
+void BM_DefaultValidationRun(benchmark::State& state) {
+  const DesignProblem& p = Problem();
+  vic::design::ThreadPool pool(2);
+  const vic::design::TrackingObjective objective(p, 0.0, &pool);
+  const vic::ImpedanceSchedule s = Start(p);
+  for (auto _ : state) benchmark::DoNotOptimize(objective.Evaluate(s));
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(p.scenarios.size()));
+}
+BENCHMARK(BM_DefaultValidationRun)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Residuals and their exact Jacobian (28 decision variables: 7 Jet chunks
+// per scenario), 2 threads.
+void BM_DefaultJacobian(benchmark::State& state) {
+  const DesignProblem& p = Problem();
+  vic::design::ThreadPool pool(2);
+  const vic::design::TrackingObjective objective(p, p.search.design_dt_s, &pool);
+  const vic::design::ScheduleFamily family(p.family, p.bounds, p.omega_rad_per_s());
+  std::vector<double> x;
+  family.Encode(Start(p), &x, nullptr);
+  std::vector<double> r(objective.residual_count()),
+      J(static_cast<std::size_t>(objective.residual_count()) * family.size());
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(objective.Residuals(family, x.data(), r.data(), J.data(), nullptr));
+  }
+  state.SetLabel(std::to_string(family.size()) + " variables, " +
+                 std::to_string(objective.residual_count()) + " residuals");
+}
+BENCHMARK(BM_DefaultJacobian)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_CheapConstraints(benchmark::State& state) {
+  const DesignProblem& p = Problem();
+  vic::TrajectoryProfile profile;
+  vic::ComputeTrajectoryProfile(p.leg, vic::CycloidGait(p.gait), p.trajectory_step_s, &profile, nullptr);
+  const vic::design::ScheduleFamily family(p.family, p.bounds, p.omega_rad_per_s());
+  const vic::design::DesignConstraints c(p, family, profile, p.design_samples, vic::design::ExtraMargins{});
+  std::vector<double> x;
+  family.Encode(Start(p), &x, nullptr);
+  std::vector<double> g(c.size());
+  for (auto _ : state) {
+    c.Evaluate(x.data(), g.data());
+    benchmark::DoNotOptimize(g);
+  }
+  state.SetLabel(std::to_string(c.size()) + " constraints, " + std::to_string(p.design_samples) +
+                 " design samples, " + std::to_string(profile.samples()) + " gait samples");
+}
+BENCHMARK(BM_CheapConstraints)->Unit(benchmark::kMicrosecond);
+
+// The default problem's ground scenario (2 s at the design step) on
+// ceres::Jet<double, N>: the cost per derivative lane sets kJacobianLanes.
+template <int N>
+void BM_GroundScenarioOnJet(benchmark::State& state) {
+  const DesignProblem& p = Problem();
+  vic::sim::Scenario s = p.scenarios[1].scenario;
+  s.integration.dt_s = p.search.design_dt_s;
+  using Jet = ceres::Jet<double, N>;
+  vic::ImpedanceScheduleT<Jet> schedule = Start(p).template cast<Jet>();
+  for (int i = 0; i < N; ++i) schedule.K.constant(i % 3, i % 3).v[i] = 1.0;
+  for (auto _ : state) {
+    Jet sum(0.0);
+    vic::sim::RunClosedLoop<Jet>(s, schedule, [&](double, const vic::sim::State<Jet>&,
+                                                  const vic::sim::StageOutputs<Jet>& o, double h) {
+      sum += (o.plant.terms.foot_H - o.desired.position_H.template cast<Jet>()).squaredNorm() * h;
+    });
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetLabel(std::to_string(N) + " lanes");
+}
+void BM_GroundScenarioOnDouble(benchmark::State& state) {
+  const DesignProblem& p = Problem();
+  vic::sim::Scenario s = p.scenarios[1].scenario;
+  s.integration.dt_s = p.search.design_dt_s;
+  const vic::ImpedanceSchedule schedule = Start(p);
+  for (auto _ : state) {
+    double sum = 0.0;
+    vic::sim::RunClosedLoop<double>(s, schedule, [&](double, const vic::sim::State<double>&,
+                                                     const vic::sim::StageOutputs<double>& o, double h) {
+      sum += (o.plant.terms.foot_H - o.desired.position_H).squaredNorm() * h;
+    });
+    benchmark::DoNotOptimize(sum);
+  }
+}
+BENCHMARK(BM_GroundScenarioOnDouble)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_GroundScenarioOnJet, 1)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_GroundScenarioOnJet, 4)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_GroundScenarioOnJet, 8)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(BM_GroundScenarioOnJet, 28)->Unit(benchmark::kMillisecond);
+
+// The whole default design: constant and variable searches, certification,
+// validation and the paper's Table 1 assessment (no files).
+void BM_DefaultDesign(benchmark::State& state) {
+  const DesignProblem& p = Problem();
+  for (auto _ : state) {
+    const vic::design::DesignResult r = vic::design::Design(p, nullptr);
+    benchmark::DoNotOptimize(r.ratio);
+    state.counters["ratio"] = r.ratio;
+    state.counters["simulations"] = static_cast<double>(r.simulations);
+  }
+}
+BENCHMARK(BM_DefaultDesign)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(3);
+
+}  // namespace
