@@ -53,6 +53,17 @@ std::string PlotText(std::string t) {
   return t;
 }
 
+// A YAML number for a person to read: whole numbers without an exponent
+// ("500", not "5e+02"), others as FormatYamlNumber (exact round trip).
+std::string Readable(double v) {
+  if (std::isfinite(v) && v == std::floor(v) && std::abs(v) < 1e15) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.0f", v);
+    return b;
+  }
+  return FormatYamlNumber(v);
+}
+
 std::string Short(double v) {
   char b[40];
   std::snprintf(b, sizeof b, "%.4g", v);
@@ -211,15 +222,15 @@ RobotGainTable TableFromCsv(const std::string& csv_text, double rate_Hz, bool ce
 std::string RobotParamsYamlText(const RobotGainTable& t, const std::string& leg) {
   std::ostringstream o;
   o << "# VIC gain schedule for the leg " << leg << ": H (kg), D (N s/m), K (N/m) at "
-    << FormatYamlNumber(t.rate_Hz) << " Hz over one gait cycle of " << FormatYamlNumber(t.period_s)
+    << Readable(t.rate_Hz) << " Hz over one gait cycle of " << Readable(t.period_s)
     << " s.\n"
     << "# Row k holds the gains for t = k / rate_Hz (mod period_s): use row (tick mod rows).\n"
     << "# " << StatusLine(t.certified) << "\n"
     << "vic_gain_schedule:\n"
     << "  format_version: 1\n"
     << "  certified: " << (t.certified ? "true" : "false") << "\n"
-    << "  rate_Hz: " << FormatYamlNumber(t.rate_Hz) << "\n"
-    << "  period_s: " << FormatYamlNumber(t.period_s) << "\n"
+    << "  rate_Hz: " << Readable(t.rate_Hz) << "\n"
+    << "  period_s: " << Readable(t.period_s) << "\n"
     << "  rows: " << t.rows() << "\n"
     << "  alpha_per_s: " << FormatYamlNumber(t.alpha_per_s) << "\n"
     << "  entries: " << (t.full ? "full     # [11, 12, 13, 22, 23, 33]" : "diagonal # [11, 22, 33]")
