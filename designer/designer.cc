@@ -91,6 +91,13 @@ FamilyDesign DesignFamily(const DesignProblem& problem, const ScheduleFamilyOpti
     if (!s.feasible) {
       d.feasible = false;
       d.binding = s.binding;
+      for (const std::string& b : s.binding) {
+        if (b.find(" > limit ") == std::string::npos) continue;
+        d.binding.push_back("(the limits above are the search's: it holds each one " +
+                            std::to_string(static_cast<int>(kDesignLimitMargin * 100 + 0.5)) +
+                            " % inside the problem's, for its coarser step)");
+        break;
+      }
       d.assessment.label = label;
       d.assessment.schedule = s.schedule;
       d.assessment.reasons = s.binding;
