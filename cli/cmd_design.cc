@@ -136,6 +136,7 @@ std::string Report(const design::DesignProblem& problem, const std::string& sour
   PrintFamily(o, r.variable);
   o << "paper Table 1 schedule: " << (r.paper.accepted() ? "accepted" : "INFEASIBLE") << "\n";
   for (const std::string& why : r.paper.reasons) o << "    - " << why << "\n";
+  for (const std::string& note : r.paper.notes) o << "    note: " << note << "\n";
   o << "result:\n";
   if (r.constant && r.constant->accepted && r.variable.accepted) {
     o << "  designed variable schedule  " << Mm(r.variable.validation_objective_m()) << "  certified\n"
@@ -179,7 +180,7 @@ nlohmann::json DesignJson(const design::DesignProblem& problem, const design::De
   nlohmann::json j = {{"seed", problem.search.seed},
                       {"design_dt_s", problem.search.design_dt_s},
                       {"variable", family(r.variable)},
-                      {"paper_table1", {{"accepted", r.paper.accepted()}, {"reasons", r.paper.reasons}}},
+                      {"paper_table1", {{"accepted", r.paper.accepted()}, {"reasons", r.paper.reasons}, {"notes", r.paper.notes}}},
                       {"simulations", r.simulations},
                       {"seconds", r.seconds}};
   if (r.constant) {

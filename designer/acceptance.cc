@@ -73,7 +73,7 @@ Assessment Assess(const DesignProblem& problem, const ImpedanceSchedule& s,
     std::ostringstream m;
     m << "its period " << s.period_s() << " s is not the gait's " << gait_period
       << " s: it is not locked to the gait cycle (SPEC 7)";
-    a.reasons.push_back(m.str());
+    a.notes.push_back(m.str());
   }
   a.validation = validation.Evaluate(s, &a.traces);
   a.validation_ok = a.validation.ok && a.validation.limit_violation <= 0.0;

@@ -418,6 +418,7 @@ nlohmann::json CertificateJson(const ImpedanceSchedule& s, const ExportRecord& r
   j["conditions"] = v["conditions"];
   j["certifier_verdict"] = v["overall"];
   j["reasons"] = a.reasons;
+  j["notes"] = a.notes;
   j["gain_table"] = {{"sha256", table.table_sha256},
                      {"rate_Hz", table.rate_Hz},
                      {"rows", table.rows()},

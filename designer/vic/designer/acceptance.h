@@ -35,6 +35,8 @@ struct Assessment {
   bool validation_ok = false;
   /// Why the schedule is not accepted, one reason a line (empty: accepted).
   std::vector<std::string> reasons;
+  /// Remarks that do not reject it (a period not locked to the gait).
+  std::vector<std::string> notes;
 
   bool accepted() const { return certified && validation_ok; }
 };
