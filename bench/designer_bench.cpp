@@ -5,7 +5,6 @@
 // validation; the exports and plots of `vic design` come on top: measure
 // those with /usr/bin/time -v build/vic design).
 #include <benchmark/benchmark.h>
-
 #include <ceres/jet.h>
 
 #include "vic/designer/autodiff.h"
@@ -28,9 +27,9 @@ const DesignProblem& Problem() {
 
 vic::ImpedanceSchedule Start(const DesignProblem& p) {
   const vic::design::StartGains& s = *p.start;
-  return vic::ConstantSchedule(s.H_kg * vic::Matrix3d::Identity(), s.D_N_s_per_m * vic::Matrix3d::Identity(),
-                               s.K_N_per_m * vic::Matrix3d::Identity(), s.alpha_per_s,
-                               p.omega_rad_per_s());
+  return vic::ConstantSchedule(
+      s.H_kg * vic::Matrix3d::Identity(), s.D_N_s_per_m * vic::Matrix3d::Identity(),
+      s.K_N_per_m * vic::Matrix3d::Identity(), s.alpha_per_s, p.omega_rad_per_s());
 }
 
 double SimulatedSeconds(const DesignProblem& p) {
@@ -88,9 +87,11 @@ BENCHMARK(BM_DefaultJacobian)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_CheapConstraints(benchmark::State& state) {
   const DesignProblem& p = Problem();
   vic::TrajectoryProfile profile;
-  vic::ComputeTrajectoryProfile(p.leg, vic::CycloidGait(p.gait), p.trajectory_step_s, &profile, nullptr);
+  vic::ComputeTrajectoryProfile(p.leg, vic::CycloidGait(p.gait), p.trajectory_step_s, &profile,
+                                nullptr);
   const vic::design::ScheduleFamily family(p.family, p.bounds, p.omega_rad_per_s());
-  const vic::design::DesignConstraints c(p, family, profile, p.design_samples, vic::design::ExtraMargins{});
+  const vic::design::DesignConstraints c(p, family, profile, p.design_samples,
+                                         vic::design::ExtraMargins{});
   std::vector<double> x;
   family.Encode(Start(p), &x, nullptr);
   std::vector<double> g(c.size());
@@ -115,10 +116,12 @@ void BM_GroundScenarioOnJet(benchmark::State& state) {
   for (int i = 0; i < N; ++i) schedule.K.constant(i % 3, i % 3).v[i] = 1.0;
   for (auto _ : state) {
     Jet sum(0.0);
-    vic::sim::RunClosedLoop<Jet>(s, schedule, [&](double, const vic::sim::State<Jet>&,
-                                                  const vic::sim::StageOutputs<Jet>& o, double h) {
-      sum += (o.plant.terms.foot_H - o.desired.position_H.template cast<Jet>()).squaredNorm() * h;
-    });
+    vic::sim::RunClosedLoop<Jet>(
+        s, schedule,
+        [&](double, const vic::sim::State<Jet>&, const vic::sim::StageOutputs<Jet>& o, double h) {
+          sum +=
+              (o.plant.terms.foot_H - o.desired.position_H.template cast<Jet>()).squaredNorm() * h;
+        });
     benchmark::DoNotOptimize(sum);
   }
   state.SetLabel(std::to_string(N) + " lanes");
@@ -130,10 +133,10 @@ void BM_GroundScenarioOnDouble(benchmark::State& state) {
   const vic::ImpedanceSchedule schedule = Start(p);
   for (auto _ : state) {
     double sum = 0.0;
-    vic::sim::RunClosedLoop<double>(s, schedule, [&](double, const vic::sim::State<double>&,
-                                                     const vic::sim::StageOutputs<double>& o, double h) {
-      sum += (o.plant.terms.foot_H - o.desired.position_H).squaredNorm() * h;
-    });
+    vic::sim::RunClosedLoop<double>(
+        s, schedule,
+        [&](double, const vic::sim::State<double>&, const vic::sim::StageOutputs<double>& o,
+            double h) { sum += (o.plant.terms.foot_H - o.desired.position_H).squaredNorm() * h; });
     benchmark::DoNotOptimize(sum);
   }
 }

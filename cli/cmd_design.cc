@@ -75,9 +75,12 @@ std::string Verdicts(const design::Assessment& a) {
   std::ostringstream o;
   int certified = 0, sampled = 0, failing = 0;
   for (const ConditionResult& r : a.results) {
-    if (r.verdict == Verdict::kCertified) ++certified;
-    else if (r.verdict == Verdict::kSampledOk) ++sampled;
-    else ++failing;
+    if (r.verdict == Verdict::kCertified)
+      ++certified;
+    else if (r.verdict == Verdict::kSampledOk)
+      ++sampled;
+    else
+      ++failing;
   }
   o << certified << " conditions certified for all t, " << sampled << " sampled ok";
   if (failing) o << ", " << failing << " FAILING";
@@ -95,29 +98,34 @@ void PrintFamily(std::ostream& o, const design::FamilyDesign& f) {
       << Fmt("%.2f", s.seconds) << " s: " << s.stop_reason << "\n";
   }
   if (!f.feasible) {
-    o << "    INFEASIBLE: no schedule of this family within the bounds satisfies every constraint.\n"
+    o << "    INFEASIBLE: no schedule of this family within the bounds satisfies every "
+         "constraint.\n"
       << "    Binding at the least-violating schedule found:\n";
     for (const std::string& b : f.binding) o << "      - " << b << "\n";
     return;
   }
   const ImpedanceSchedule& s = f.assessment.schedule;
-  o << "    objective " << Mm(f.validation_objective_m()) << " (validation, each scenario's own dt; "
-    << Mm(f.design_objective_m) << " at the design step)\n"
-    << "    alpha = " << Fmt("%.4g", s.alpha) << " 1/s; H0 diag = [" << Fmt("%.4g", s.H.constant(0, 0))
-    << ", " << Fmt("%.4g", s.H.constant(1, 1)) << ", " << Fmt("%.4g", s.H.constant(2, 2))
-    << "] kg, D0 diag = [" << Fmt("%.4g", s.D.constant(0, 0)) << ", "
-    << Fmt("%.4g", s.D.constant(1, 1)) << ", " << Fmt("%.4g", s.D.constant(2, 2))
+  o << "    objective " << Mm(f.validation_objective_m())
+    << " (validation, each scenario's own dt; " << Mm(f.design_objective_m)
+    << " at the design step)\n"
+    << "    alpha = " << Fmt("%.4g", s.alpha) << " 1/s; H0 diag = ["
+    << Fmt("%.4g", s.H.constant(0, 0)) << ", " << Fmt("%.4g", s.H.constant(1, 1)) << ", "
+    << Fmt("%.4g", s.H.constant(2, 2)) << "] kg, D0 diag = [" << Fmt("%.4g", s.D.constant(0, 0))
+    << ", " << Fmt("%.4g", s.D.constant(1, 1)) << ", " << Fmt("%.4g", s.D.constant(2, 2))
     << "] N s/m, K0 diag = [" << Fmt("%.4g", s.K.constant(0, 0)) << ", "
     << Fmt("%.4g", s.K.constant(1, 1)) << ", " << Fmt("%.4g", s.K.constant(2, 2)) << "] N/m\n";
   o << "    certification: " << Verdicts(f.assessment);
-  if (f.tightening_rounds) o << " (after " << f.tightening_rounds << " tightening round" << (f.tightening_rounds == 1 ? "" : "s") << ")";
+  if (f.tightening_rounds)
+    o << " (after " << f.tightening_rounds << " tightening round"
+      << (f.tightening_rounds == 1 ? "" : "s") << ")";
   o << "\n";
   for (std::size_t i = 0; i < f.assessment.validation.runs.size(); ++i) {
     const design::ScenarioRun& r = f.assessment.validation.runs[i];
     o << "    validation run " << i + 1 << ": " << (r.ok ? "" : "FAILED, ") << "rms |e| "
       << Mm(r.rms_error_m) << ", max " << Mm(r.max_error_m) << ", peak contact force "
       << Fmt("%.3g", r.peak_contact_force_N) << " N, max |tau| [" << Fmt("%.3g", r.max_torque_Nm[0])
-      << ", " << Fmt("%.3g", r.max_torque_Nm[1]) << ", " << Fmt("%.3g", r.max_torque_Nm[2]) << "] N m\n";
+      << ", " << Fmt("%.3g", r.max_torque_Nm[1]) << ", " << Fmt("%.3g", r.max_torque_Nm[2])
+      << "] N m\n";
   }
   if (!f.accepted) {
     o << "    NOT ACCEPTED:\n";
@@ -139,8 +147,10 @@ std::string Report(const design::DesignProblem& problem, const std::string& sour
   for (const std::string& note : r.paper.notes) o << "    note: " << note << "\n";
   o << "result:\n";
   if (r.constant && r.constant->accepted && r.variable.accepted) {
-    o << "  designed variable schedule  " << Mm(r.variable.validation_objective_m()) << "  certified\n"
-      << "  best constant schedule      " << Mm(r.constant->validation_objective_m()) << "  certified\n"
+    o << "  designed variable schedule  " << Mm(r.variable.validation_objective_m())
+      << "  certified\n"
+      << "  best constant schedule      " << Mm(r.constant->validation_objective_m())
+      << "  certified\n"
       << "  ratio variable / constant   " << Fmt("%.4f", r.ratio) << "\n";
   } else if (r.variable.accepted) {
     o << "  designed schedule " << Mm(r.variable.validation_objective_m()) << "  certified\n";
@@ -160,47 +170,61 @@ nlohmann::json DesignJson(const design::DesignProblem& problem, const design::De
                         {"algorithm", s.algorithm},
                         {"simulations", s.simulations},
                         {"cheap_rejections", s.cheap_rejections},
-                        {"objective_before_m", std::isfinite(s.objective_before_m) ? nlohmann::json(s.objective_before_m) : nlohmann::json(nullptr)},
-                        {"objective_after_m", std::isfinite(s.objective_after_m) ? nlohmann::json(s.objective_after_m) : nlohmann::json(nullptr)},
+                        {"objective_before_m", std::isfinite(s.objective_before_m)
+                                                   ? nlohmann::json(s.objective_before_m)
+                                                   : nlohmann::json(nullptr)},
+                        {"objective_after_m", std::isfinite(s.objective_after_m)
+                                                  ? nlohmann::json(s.objective_after_m)
+                                                  : nlohmann::json(nullptr)},
                         {"seconds", s.seconds},
                         {"stop", s.stop_reason}});
     }
-    return nlohmann::json{{"harmonics", f.family.harmonics},
-                          {"structure", design::StructureName(f.family.structure)},
-                          {"decision_variables", f.decision_variables},
-                          {"accepted", f.accepted},
-                          {"validation_objective_m", f.accepted ? nlohmann::json(f.validation_objective_m()) : nlohmann::json(nullptr)},
-                          {"design_objective_m", f.feasible ? nlohmann::json(f.design_objective_m) : nlohmann::json(nullptr)},
-                          {"tightening_rounds", f.tightening_rounds},
-                          {"design_samples", f.design_samples},
-                          {"simulations", f.simulations},
-                          {"seconds", f.seconds},
-                          {"stages", stages}};
+    return nlohmann::json{
+        {"harmonics", f.family.harmonics},
+        {"structure", design::StructureName(f.family.structure)},
+        {"decision_variables", f.decision_variables},
+        {"accepted", f.accepted},
+        {"validation_objective_m",
+         f.accepted ? nlohmann::json(f.validation_objective_m()) : nlohmann::json(nullptr)},
+        {"design_objective_m",
+         f.feasible ? nlohmann::json(f.design_objective_m) : nlohmann::json(nullptr)},
+        {"tightening_rounds", f.tightening_rounds},
+        {"design_samples", f.design_samples},
+        {"simulations", f.simulations},
+        {"seconds", f.seconds},
+        {"stages", stages}};
   };
-  nlohmann::json j = {{"seed", problem.search.seed},
-                      {"design_dt_s", problem.search.design_dt_s},
-                      {"variable", family(r.variable)},
-                      {"paper_table1", {{"accepted", r.paper.accepted()}, {"reasons", r.paper.reasons}, {"notes", r.paper.notes}}},
-                      {"simulations", r.simulations},
-                      {"seconds", r.seconds}};
+  nlohmann::json j = {
+      {"seed", problem.search.seed},
+      {"design_dt_s", problem.search.design_dt_s},
+      {"variable", family(r.variable)},
+      {"paper_table1",
+       {{"accepted", r.paper.accepted()}, {"reasons", r.paper.reasons}, {"notes", r.paper.notes}}},
+      {"simulations", r.simulations},
+      {"seconds", r.seconds}};
   if (r.constant) {
     j["constant"] = family(*r.constant);
-    j["ratio_variable_over_constant"] = std::isfinite(r.ratio) ? nlohmann::json(r.ratio) : nlohmann::json(nullptr);
+    j["ratio_variable_over_constant"] =
+        std::isfinite(r.ratio) ? nlohmann::json(r.ratio) : nlohmann::json(nullptr);
   }
   return j;
 }
 
 void RunDesign(const DesignArgs& a) {
-  const std::string source = a.problem_file.empty() ? io::kDefaultDesignProblemName : a.problem_file;
-  design::DesignProblem problem =
-      a.problem_file.empty() ? io::DefaultDesignProblem() : io::LoadDesignProblemYaml(a.problem_file);
+  const std::string source =
+      a.problem_file.empty() ? io::kDefaultDesignProblemName : a.problem_file;
+  design::DesignProblem problem = a.problem_file.empty()
+                                      ? io::DefaultDesignProblem()
+                                      : io::LoadDesignProblemYaml(a.problem_file);
   if (a.seed) problem.search.seed = *a.seed;
   if (a.threads) {
-    if (*a.threads < 0) throw io::InputError("", "--threads", "expected a count >= 0 (0 = all cores)");
+    if (*a.threads < 0)
+      throw io::InputError("", "--threads", "expected a count >= 0 (0 = all cores)");
     problem.search.threads = *a.threads;
   }
   const io::ExportPaths exports = io::ExportPathsInDirectory(a.out);
-  const std::string constant_path = (std::filesystem::path(a.out) / "constant_schedule.yaml").string();
+  const std::string constant_path =
+      (std::filesystem::path(a.out) / "constant_schedule.yaml").string();
   const std::string report_path = (std::filesystem::path(a.out) / "report.txt").string();
   std::vector<std::string> outputs = exports.Selected({"all"});
   outputs.push_back(constant_path);
@@ -210,7 +234,8 @@ void RunDesign(const DesignArgs& a) {
   }
   std::error_code ec;
   std::filesystem::create_directories(a.out, ec);
-  if (ec) throw io::InputError(a.out, "--out", "cannot create the output directory: " + ec.message());
+  if (ec)
+    throw io::InputError(a.out, "--out", "cannot create the output directory: " + ec.message());
   // Before the search: a clash is reported at once, not after it.
   for (const std::string& p : outputs) io::CheckWritable(p, a.force);
 
@@ -242,9 +267,9 @@ void RunDesign(const DesignArgs& a) {
   }
   std::vector<sim::Scenario> scenarios;
   for (const design::DesignScenario& d : problem.scenarios) scenarios.push_back(d.scenario);
-  io::ExportRecord record =
-      io::MakeExportRecord(problem, r.variable.assessment, scenarios,
-                           std::string("vic ") + VIC_VERSION, "vic design (" + source + ")", source);
+  io::ExportRecord record = io::MakeExportRecord(problem, r.variable.assessment, scenarios,
+                                                 std::string("vic ") + VIC_VERSION,
+                                                 "vic design (" + source + ")", source);
   record.design = DesignJson(problem, r);
   std::vector<std::string> written;
   if (!a.no_plots) {
@@ -292,8 +317,9 @@ void RegisterDesignCommand(CLI::App& app) {
                   "design problem YAML file (default: the built-in data/default_design.yaml)");
   cmd->add_option("--out", args->out, "output directory")->capture_default_str();
   cmd->add_option("--seed", args->seed, "seed of the global stage (default: the problem's, 1)");
-  cmd->add_option("--threads", args->threads,
-                  "worker threads, 0 = all cores (default: the problem's); results do not depend on it");
+  cmd->add_option(
+      "--threads", args->threads,
+      "worker threads, 0 = all cores (default: the problem's); results do not depend on it");
   cmd->add_flag("--quiet", args->quiet, "no progress on stderr");
   cmd->add_flag("--force", args->force, "overwrite existing output files");
   cmd->add_flag("--no-plots", args->no_plots, "skip the PNG plots");

@@ -38,9 +38,11 @@ struct ExportArgs {
 
 void RunExport(const ExportArgs& a) {
   const ImpedanceSchedule s = io::LoadScheduleYaml(a.schedule_file);
-  const std::string problem_source = a.problem_file.empty() ? io::kDefaultDesignProblemName : a.problem_file;
-  const design::DesignProblem problem =
-      a.problem_file.empty() ? io::DefaultDesignProblem() : io::LoadDesignProblemYaml(a.problem_file);
+  const std::string problem_source =
+      a.problem_file.empty() ? io::kDefaultDesignProblemName : a.problem_file;
+  const design::DesignProblem problem = a.problem_file.empty()
+                                            ? io::DefaultDesignProblem()
+                                            : io::LoadDesignProblemYaml(a.problem_file);
   const double rate = a.rate_Hz ? *a.rate_Hz : problem.export_rate_Hz;
   (void)io::GainTableRows(s, rate);  // a bad --rate is reported before any work
   const io::ExportPaths paths = io::ExportPathsForPrefix(a.out);

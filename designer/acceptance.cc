@@ -30,8 +30,8 @@ std::string DescribeFailure(const ConditionResult& r) {
   std::ostringstream m;
   m.precision(4);
   m << ConditionName(r.id) << " (" << ConditionFormula(r.id) << ") " << VerdictName(r.verdict)
-    << ": worst margin " << r.worst_margin << " " << ConditionUnit(r.id) << " at t = "
-    << r.worst_margin_time_s << " s";
+    << ": worst margin " << r.worst_margin << " " << ConditionUnit(r.id)
+    << " at t = " << r.worst_margin_time_s << " s";
   if (r.has_witness && r.method == CheckMethod::kWeylAdaptive) {
     m << ", first violation at t = " << r.witness_time_s << " s";
   }
@@ -60,7 +60,8 @@ Assessment Assess(const DesignProblem& problem, const ImpedanceSchedule& s,
   a.results = CertifySchedule(s, problem.conditions, options);
   a.results.push_back(CheckAssumption3(s, profile, false, options));
   a.results.push_back(CheckAssumption3(s, profile, true, options));
-  for (const Matrix3d& X : ObserverGains(problem)) a.results.push_back(CheckTheorem1(X, profile, options));
+  for (const Matrix3d& X : ObserverGains(problem))
+    a.results.push_back(CheckTheorem1(X, profile, options));
   a.overall = OverallVerdict(a.results);
   a.certified = a.overall == Verdict::kCertified;
   for (const ConditionResult& r : a.results) {

@@ -1,11 +1,11 @@
 #include "vic/designer/design_constraints.h"
 
+#include <ceres/jet.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
-
-#include <ceres/jet.h>
 
 #include "vic/designer/autodiff.h"
 
@@ -17,7 +17,8 @@ double Typical(const PositiveRange& r) { return std::sqrt(r.lower * r.upper); }
 std::vector<int> Split(int n, int groups) {
   groups = std::max(1, std::min(groups, n));
   std::vector<int> begin(groups + 1);
-  for (int g = 0; g <= groups; ++g) begin[g] = static_cast<int>((static_cast<long>(n) * g) / groups);
+  for (int g = 0; g <= groups; ++g)
+    begin[g] = static_cast<int>((static_cast<long>(n) * g) / groups);
   return begin;
 }
 
@@ -27,11 +28,20 @@ double ConditionScale(const DesignProblem& problem, ConditionId id) {
   const double H = Typical(problem.bounds.H_kg), D = Typical(problem.bounds.D_N_s_per_m),
                K = Typical(problem.bounds.K_N_per_m), a = Typical(problem.bounds.alpha_per_s);
   switch (id) {
-    case ConditionId::kA1H: case ConditionId::kA3Lower: case ConditionId::kA3Upper: return H;
-    case ConditionId::kA1D: case ConditionId::kC3: return D;
-    case ConditionId::kA1K: case ConditionId::kC2: return K;
-    case ConditionId::kC1: return a;
-    default: return a * K;  // C4, C4p: alpha K - ...
+    case ConditionId::kA1H:
+    case ConditionId::kA3Lower:
+    case ConditionId::kA3Upper:
+      return H;
+    case ConditionId::kA1D:
+    case ConditionId::kC3:
+      return D;
+    case ConditionId::kA1K:
+    case ConditionId::kC2:
+      return K;
+    case ConditionId::kC1:
+      return a;
+    default:
+      return a * K;  // C4, C4p: alpha K - ...
   }
 }
 
@@ -163,7 +173,8 @@ void DesignConstraints::Evaluate(const ImpedanceScheduleT<T>& s, T* g) const {
       } else {
         Mat3<T> H = s.H.constant;
         for (int q = 0; q < std::min(N, s.H.harmonics()); ++q) {
-          H += profile_table_.c[j * N + q] * s.H.cos_coeff[q] + profile_table_.s[j * N + q] * s.H.sin_coeff[q];
+          H += profile_table_.c[j * N + q] * s.H.cos_coeff[q] +
+               profile_table_.s[j * N + q] * s.H.sin_coeff[q];
         }
         h_min = SmallestEigenvalue<T>(H);
         h_max = -SmallestEigenvalue<T>(Mat3<T>(-H));

@@ -35,8 +35,8 @@ bool GainsMatter(const sim::Scenario& s) {
   const sim::ControllerOptions& c = s.controller;
   bool limited = false;
   for (double l : s.plant.torque_limit_Nm) limited = limited || std::isfinite(l);
-  return !SameLeg(s.plant, s.controller_model) || c.rate_Hz > 0.0 ||
-         (c.torque_limits && limited) || c.angle_noise_rad > 0.0 || c.rate_noise_rad_per_s > 0.0 ||
+  return !SameLeg(s.plant, s.controller_model) || c.rate_Hz > 0.0 || (c.torque_limits && limited) ||
+         c.angle_noise_rad > 0.0 || c.rate_noise_rad_per_s > 0.0 ||
          s.integration.initial_position_error_m.norm() > 0.0 ||
          s.integration.initial_velocity_error_m_per_s.norm() > 0.0 ||
          s.environment.kind != sim::EnvironmentKind::kFree;
@@ -108,8 +108,9 @@ bool DesignProblem::IsValid(std::string* error) const {
                 ", expected 0 <= value < 1");
   if (!(std::isfinite(eps) && eps >= 0.0)) return fail("eps = " + Num(eps) + ", expected >= 0");
   if (conditions != ConditionSet::kRederived)
-    return fail("conditions: only 'rederived' can be designed for; the paper's C4p is a total "
-                "time derivative and fails for every periodic schedule (SPEC 8)");
+    return fail(
+        "conditions: only 'rederived' can be designed for; the paper's C4p is a total "
+        "time derivative and fails for every periodic schedule (SPEC 8)");
   if (design_samples < 8 || design_samples > 100000)
     return fail("design_samples = " + std::to_string(design_samples) + ", expected 8 to 100000");
   if (!(std::isfinite(trajectory_step_s) && trajectory_step_s > 0.0 &&
@@ -127,8 +128,8 @@ bool DesignProblem::IsValid(std::string* error) const {
     return fail("weights.continuous_sample_interval_s must be > 0 s");
   for (int i = 0; i < 3; ++i) {
     if (!(limits.max_torque_Nm[i] > 0.0))
-      return fail("limits.max_torque_Nm[" + std::to_string(i) + "] = " +
-                  Num(limits.max_torque_Nm[i]) + ", expected > 0 N m (or .inf)");
+      return fail("limits.max_torque_Nm[" + std::to_string(i) +
+                  "] = " + Num(limits.max_torque_Nm[i]) + ", expected > 0 N m (or .inf)");
   }
   if (!(limits.peak_contact_force_N > 0.0))
     return fail("limits.peak_contact_force_N = " + Num(limits.peak_contact_force_N) +
@@ -142,8 +143,10 @@ bool DesignProblem::IsValid(std::string* error) const {
     if (!(std::isfinite(d.weight) && d.weight >= 0.0))
       return fail(field + ".weight = " + Num(d.weight) + ", expected >= 0");
     total_weight += d.weight;
-    if (!SameLeg(d.scenario.plant, leg)) return fail(field + ": its plant is not the problem's leg");
-    if (!SameGait(d.scenario.gait, gait)) return fail(field + ": its gait is not the problem's gait");
+    if (!SameLeg(d.scenario.plant, leg))
+      return fail(field + ": its plant is not the problem's leg");
+    if (!SameGait(d.scenario.gait, gait))
+      return fail(field + ": its gait is not the problem's gait");
     if (!GainsMatter(d.scenario))
       return fail(field + " ('" + d.scenario.name +
                   "'): exact controller model, continuous control without limits or noise, no "
@@ -152,8 +155,10 @@ bool DesignProblem::IsValid(std::string* error) const {
                   "initial error or contact.");
     if (search.design_dt_s > 0.0 && d.scenario.controller.rate_Hz > 0.0 &&
         1.0 / d.scenario.controller.rate_Hz < search.design_dt_s * (1.0 - 1e-9))
-      return fail("search.design_dt_s = " + Num(search.design_dt_s) + " s is longer than the "
-                  "control period of " + field);
+      return fail("search.design_dt_s = " + Num(search.design_dt_s) +
+                  " s is longer than the "
+                  "control period of " +
+                  field);
   }
   if (!(total_weight > 0.0)) return fail("scenarios: at least one weight must be > 0");
   if (start) {

@@ -135,8 +135,8 @@ FamilyDesign DesignFamily(const DesignProblem& problem, const ScheduleFamilyOpti
       tighten(searched.peak_contact_force_N, validated.peak_contact_force_N,
               problem.limits.peak_contact_force_N, &work.limits.peak_contact_force_N);
       for (int j = 0; j < 3; ++j) {
-        tighten(searched.max_torque_Nm[j], validated.max_torque_Nm[j], problem.limits.max_torque_Nm[j],
-                &work.limits.max_torque_Nm[j]);
+        tighten(searched.max_torque_Nm[j], validated.max_torque_Nm[j],
+                problem.limits.max_torque_Nm[j], &work.limits.max_torque_Nm[j]);
       }
     }
     if (!tightened) break;
@@ -158,7 +158,9 @@ StartGains DefaultStart(const DesignProblem& problem, const TrajectoryProfile& p
   }
   lo += problem.eps;
   hi -= problem.eps;
-  auto clamp = [](double v, const PositiveRange& r) { return std::min(r.upper, std::max(r.lower, v)); };
+  auto clamp = [](double v, const PositiveRange& r) {
+    return std::min(r.upper, std::max(r.lower, v));
+  };
   StartGains s;
   s.H_kg = clamp(lo < hi ? std::sqrt(lo * hi) : 0.5 * (lo + hi), problem.bounds.H_kg);
   s.K_N_per_m = clamp(std::sqrt(problem.bounds.K_N_per_m.lower * problem.bounds.K_N_per_m.upper),
@@ -211,8 +213,9 @@ DesignResult Design(const DesignProblem& problem, const ProgressCallback& progre
   }
   if (r.constant && r.constant->feasible && r.variable.feasible &&
       r.variable.design_objective_m > r.constant->design_objective_m) {
-    r.notes.push_back("the variable search ended above the constant one although it started from "
-                      "it: a later tightening round cost more than the harmonics gained");
+    r.notes.push_back(
+        "the variable search ended above the constant one although it started from "
+        "it: a later tightening round cost more than the harmonics gained");
   }
   for (const FamilyDesign* f : {&r.variable, r.constant ? &*r.constant : nullptr}) {
     if (f == nullptr) continue;

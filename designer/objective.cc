@@ -1,12 +1,12 @@
 #include "vic/designer/objective.h"
 
+#include <ceres/jet.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
 #include <type_traits>
-
-#include <ceres/jet.h>
 
 #include "vic/sim/closed_loop.h"
 
@@ -35,8 +35,9 @@ TrackingObjective::TrackingObjective(const DesignProblem& problem, double dt_s, 
     sim::Scenario s = d.scenario;
     if (dt_s > 0.0) s.integration.dt_s = dt_s;
     s.integration.record_interval_s = 0.0;
-    const double interval = s.controller.rate_Hz > 0.0 ? 1.0 / s.controller.rate_Hz
-                                                       : problem.weights.continuous_sample_interval_s;
+    const double interval = s.controller.rate_Hz > 0.0
+                                ? 1.0 / s.controller.rate_Hz
+                                : problem.weights.continuous_sample_interval_s;
     // Samples k * interval < duration (to round-off).
     const int n = static_cast<int>(std::ceil(s.integration.duration_s / interval - 1e-9));
     scenarios_.push_back(s);
@@ -49,8 +50,7 @@ TrackingObjective::TrackingObjective(const DesignProblem& problem, double dt_s, 
 
 template <typename T, typename Record>
 ScenarioRun TrackingObjective::RunScenario(int index, const ImpedanceScheduleT<T>& s,
-                                           Record&& record, Trace* trace,
-                                           Maxima<T>* maxima) const {
+                                           Record&& record, Trace* trace, Maxima<T>* maxima) const {
   const sim::Scenario& sc = scenarios_[index];
   const double interval = sample_interval_s_[index];
   const int N = sample_count_[index];
@@ -108,7 +108,8 @@ ScenarioRun TrackingObjective::RunScenario(int index, const ImpedanceScheduleT<T
   if (failure.failed) {
     run.failure = failure.message;
   } else if (k != N) {
-    run.failure = "the run ended after " + std::to_string(k) + " of " + std::to_string(N) + " samples";
+    run.failure =
+        "the run ended after " + std::to_string(k) + " of " + std::to_string(N) + " samples";
   }
   if (k > 0) {
     run.mean_square = sum_total / N;
@@ -150,13 +151,15 @@ Evaluation TrackingObjective::Evaluate(const ImpedanceSchedule& s) const {
   return Evaluate(s, nullptr);
 }
 
-Evaluation TrackingObjective::Evaluate(const ImpedanceSchedule& s, std::vector<Trace>* traces) const {
+Evaluation TrackingObjective::Evaluate(const ImpedanceSchedule& s,
+                                       std::vector<Trace>* traces) const {
   const int S = static_cast<int>(scenarios_.size());
   std::vector<ScenarioRun> runs(S);
   if (traces) traces->assign(S, Trace());
   pool_->ParallelFor(S, [&](int i) {
-    runs[i] = RunScenario<double>(i, s, [](int, double, const Vector3d&, const Vector3d&, const Vector3d&) {},
-                                  traces ? &(*traces)[i] : nullptr);
+    runs[i] = RunScenario<double>(
+        i, s, [](int, double, const Vector3d&, const Vector3d&, const Vector3d&) {},
+        traces ? &(*traces)[i] : nullptr);
   });
   simulations_ += S;
   return Combine(std::move(runs));
@@ -189,9 +192,10 @@ bool TrackingObjective::Residuals(const ScheduleFamily& family, const double* x,
   if (jacobian == nullptr) {
     const ImpedanceSchedule s = family.Decode<double>(x);
     pool_->ParallelFor(S, [&](int i) {
-      runs[i] = RunScenario<double>(i, s, [&](int k, double w_p, const Vector3d& e, const Vector3d& fe, const Vector3d& tau) {
-        write(i, k, w_p, e, fe, tau, [&](int row, double v) { residuals[row] = v; });
-      });
+      runs[i] = RunScenario<double>(
+          i, s, [&](int k, double w_p, const Vector3d& e, const Vector3d& fe, const Vector3d& tau) {
+            write(i, k, w_p, e, fe, tau, [&](int row, double v) { residuals[row] = v; });
+          });
     });
     simulations_ += S;
   } else {
@@ -208,20 +212,25 @@ bool TrackingObjective::Residuals(const ScheduleFamily& family, const double* x,
       }
       const ImpedanceScheduleT<Jet> s = family.Decode<Jet>(xj.data());
       Maxima<Jet> maxima;
-      ScenarioRun run = RunScenario<Jet>(i, s, [&](int k, double w_p, const Vec3<Jet>& e, const Vec3<Jet>& fe, const Vec3<Jet>& tau) {
-        write(i, k, w_p, e, fe, tau, [&](int row, const Jet& v) {
-          if (c == 0) residuals[row] = v.a;
-          for (int l = 0; l < kJacobianLanes; ++l) {
-            const int col = c * kJacobianLanes + l;
-            if (col < n) jacobian[static_cast<long>(row) * n + col] = v.v[l];
-          }
-        });
-      }, nullptr, &maxima);
+      ScenarioRun run = RunScenario<Jet>(
+          i, s,
+          [&](int k, double w_p, const Vec3<Jet>& e, const Vec3<Jet>& fe, const Vec3<Jet>& tau) {
+            write(i, k, w_p, e, fe, tau, [&](int row, const Jet& v) {
+              if (c == 0) residuals[row] = v.a;
+              for (int l = 0; l < kJacobianLanes; ++l) {
+                const int col = c * kJacobianLanes + l;
+                if (col < n) jacobian[static_cast<long>(row) * n + col] = v.v[l];
+              }
+            });
+          },
+          nullptr, &maxima);
       if (limit_gradient) {
         for (int q = 0; q < 4; ++q) {
           for (int l = 0; l < kJacobianLanes; ++l) {
             const int col = c * kJacobianLanes + l;
-            if (col < n) (*limit_gradient)[static_cast<std::size_t>(4 * i + q) * n + col] = maxima.value[q].v[l];
+            if (col < n)
+              (*limit_gradient)[static_cast<std::size_t>(4 * i + q) * n + col] =
+                  maxima.value[q].v[l];
           }
         }
       }

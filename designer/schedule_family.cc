@@ -29,7 +29,9 @@ ScheduleFamily::ScheduleFamily(const ScheduleFamilyOptions& options, const Desig
     entries_.push_back({0, 2});
     entries_.push_back({1, 2});
   }
-  auto entry_name = [](const Entry& e) { return std::to_string(e.i + 1) + std::to_string(e.j + 1); };
+  auto entry_name = [](const Entry& e) {
+    return std::to_string(e.i + 1) + std::to_string(e.j + 1);
+  };
   auto add = [&](const std::string& name, double lo, double hi) {
     names_.push_back(name);
     lower_.push_back(lo);
@@ -37,12 +39,15 @@ ScheduleFamily::ScheduleFamily(const ScheduleFamilyOptions& options, const Desig
   };
   const double c = bounds.max_relative_coupling, h = bounds.max_relative_harmonic;
   for (int m = 0; m < 3; ++m) {
-    for (int i = 0; i < 3; ++i) add(std::string(kMatrix[m]) + "0_" + entry_name(entries_[i]), 0.0, 1.0);
+    for (int i = 0; i < 3; ++i)
+      add(std::string(kMatrix[m]) + "0_" + entry_name(entries_[i]), 0.0, 1.0);
     for (std::size_t q = 3; q < entries_.size(); ++q)
       add(std::string(kMatrix[m]) + "0_" + entry_name(entries_[q]), -c, c);
     for (int k = 1; k <= options.harmonics; ++k) {
-      for (const Entry& e : entries_) add(std::string(kMatrix[m]) + "c" + std::to_string(k) + "_" + entry_name(e), -h, h);
-      for (const Entry& e : entries_) add(std::string(kMatrix[m]) + "s" + std::to_string(k) + "_" + entry_name(e), -h, h);
+      for (const Entry& e : entries_)
+        add(std::string(kMatrix[m]) + "c" + std::to_string(k) + "_" + entry_name(e), -h, h);
+      for (const Entry& e : entries_)
+        add(std::string(kMatrix[m]) + "s" + std::to_string(k) + "_" + entry_name(e), -h, h);
     }
   }
   add("alpha", 0.0, 1.0);
@@ -104,7 +109,8 @@ bool ScheduleFamily::Encode(const ImpedanceSchedule& s, std::vector<double>* x,
       const double sc = e.i == e.j ? diagonal[e.i] : std::sqrt(diagonal[e.i] * diagonal[e.j]);
       *r = A(e.i, e.j) / sc;
       if (std::abs(*r) > limit + tol) {
-        if (why) *why = name + " = " + Num(A(e.i, e.j)) + " is beyond its relative bound " + Num(limit);
+        if (why)
+          *why = name + " = " + Num(A(e.i, e.j)) + " is beyond its relative bound " + Num(limit);
         return false;
       }
       *r = std::min(limit, std::max(-limit, *r));
@@ -113,7 +119,8 @@ bool ScheduleFamily::Encode(const ImpedanceSchedule& s, std::vector<double>* x,
     for (int i = 0; i < 3; ++i) {
       for (int j = 0; j < 3; ++j) {
         if (i != j && options_.structure == MatrixStructure::kDiagonal && a.constant(i, j) != 0.0)
-          return fail(std::string(kMatrix[m]) + " has off-diagonal entries; the family is diagonal");
+          return fail(std::string(kMatrix[m]) +
+                      " has off-diagonal entries; the family is diagonal");
       }
     }
     double r = 0.0;
@@ -128,7 +135,8 @@ bool ScheduleFamily::Encode(const ImpedanceSchedule& s, std::vector<double>* x,
       const Matrix3d S = k < a.harmonics() ? a.sin_coeff[k] : Matrix3d::Zero();
       for (const Matrix3d* A : {&C, &S}) {
         if (options_.structure == MatrixStructure::kDiagonal && !A->isDiagonal(0.0))
-          return fail(std::string(kMatrix[m]) + " has off-diagonal harmonics; the family is diagonal");
+          return fail(std::string(kMatrix[m]) +
+                      " has off-diagonal harmonics; the family is diagonal");
         for (const Entry& e : entries_) {
           if (!relative(*A, e, bounds_.max_relative_harmonic,
                         std::string(kMatrix[m]) + " harmonic " + std::to_string(k + 1), &r))

@@ -1,15 +1,15 @@
 #include "vic/designer/search.h"
 
+#include <ceres/ceres.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <nlopt.hpp>
 #include <sstream>
 #include <stdexcept>
-
-#include <ceres/ceres.h>
-#include <nlopt.hpp>
 
 #include "vic/designer/autodiff.h"
 
@@ -159,7 +159,8 @@ class SearchState {
   void Report(bool done) {
     if (!progress_) return;
     const Clock::time_point now = Clock::now();
-    if (!done && std::chrono::duration<double>(now - last_report_).count() < kProgressInterval_s) return;
+    if (!done && std::chrono::duration<double>(now - last_report_).count() < kProgressInterval_s)
+      return;
     last_report_ = now;
     SearchProgress p;
     p.label = in_.label;
@@ -184,13 +185,20 @@ class SearchState {
 
 const char* NloptResultName(nlopt::result r) {
   switch (r) {
-    case nlopt::SUCCESS: return "converged";
-    case nlopt::STOPVAL_REACHED: return "target reached";
-    case nlopt::FTOL_REACHED: return "objective tolerance reached";
-    case nlopt::XTOL_REACHED: return "step tolerance reached";
-    case nlopt::MAXEVAL_REACHED: return "evaluation budget spent";
-    case nlopt::MAXTIME_REACHED: return "time limit reached";
-    default: return "stopped";
+    case nlopt::SUCCESS:
+      return "converged";
+    case nlopt::STOPVAL_REACHED:
+      return "target reached";
+    case nlopt::FTOL_REACHED:
+      return "objective tolerance reached";
+    case nlopt::XTOL_REACHED:
+      return "step tolerance reached";
+    case nlopt::MAXEVAL_REACHED:
+      return "evaluation budget spent";
+    case nlopt::MAXTIME_REACHED:
+      return "time limit reached";
+    default:
+      return "stopped";
   }
 }
 
@@ -211,9 +219,7 @@ std::string FeasibilityStage(SearchState* state, std::vector<double> x0) {
     int n;
   } data{state, n};
   opt.set_min_objective(
-      [](unsigned, const double* z, double*, void* d) {
-        return z[static_cast<const Data*>(d)->n];
-      },
+      [](unsigned, const double* z, double*, void* d) { return z[static_cast<const Data*>(d)->n]; },
       &data);
   opt.add_inequality_mconstraint(
       [](unsigned mm, double* result, unsigned, const double* z, double*, void* d) {
@@ -300,14 +306,16 @@ std::string NloptStage(SearchState* state, nlopt::algorithm algorithm, long budg
                                  std::vector<double>(in.constraints->size() + 2, 0.0));
   if (algorithm == nlopt::GN_ISRES) {
     const SearchOptions& o = in.problem->search;
-    const int population = o.global_population > 0 ? o.global_population : std::min(60, 2 * (n + 1));
+    const int population =
+        o.global_population > 0 ? o.global_population : std::min(60, 2 * (n + 1));
     opt.set_population(static_cast<unsigned>(population));
     // Cheap rejections count as NLopt evaluations but not against the budget.
     opt.set_maxeval(static_cast<int>(std::min<long>(50 * budget + 10 * population, 2000000)));
     nlopt::srand(in.problem->search.seed);
   } else {
     std::vector<double> step(n);
-    for (int i = 0; i < n; ++i) step[i] = kLocalInitialStep * (in.family->upper()[i] - in.family->lower()[i]);
+    for (int i = 0; i < n; ++i)
+      step[i] = kLocalInitialStep * (in.family->upper()[i] - in.family->lower()[i]);
     opt.set_initial_step(step);
     opt.set_maxeval(static_cast<int>(budget));
     opt.set_xtol_rel(1e-6);
@@ -417,7 +425,8 @@ class TrackingCost : public ceres::CostFunction {
       for (int i = 0; i < cheap_; ++i) {
         if (!(p.g[i] > -kWallWidth)) continue;
         for (int lane = 0; lane < kJacobianLanes && c * kJacobianLanes + lane < n; ++lane)
-          J[static_cast<std::size_t>(i) * n + c * kJacobianLanes + lane] = wall_scale_ * gj[i].v[lane];
+          J[static_cast<std::size_t>(i) * n + c * kJacobianLanes + lane] =
+              wall_scale_ * gj[i].v[lane];
       }
     }
     for (int i = 0; i < limits_; ++i) {
@@ -457,8 +466,9 @@ std::string RefinementStage(SearchState* state) {
   // trial evaluates the whole Jacobian (measured: 50 Jacobians for 8
   // iterations, against 9 this way).
   ceres::Problem problem;
-  problem.AddResidualBlock(new TrackingCost(state, kWallWeight * state->best().evaluation.objective_m2),
-                           nullptr, x.data());
+  problem.AddResidualBlock(
+      new TrackingCost(state, kWallWeight * state->best().evaluation.objective_m2), nullptr,
+      x.data());
   ceres::Solver::Options options;
   options.minimizer_type = ceres::TRUST_REGION;
   options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
@@ -475,14 +485,21 @@ std::string RefinementStage(SearchState* state) {
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
   std::ostringstream out;
-  out << summary.iterations.size() - 1 << " iterations ("
-      << summary.num_successful_steps << " accepted, " << summary.num_unsuccessful_steps
-      << " rejected): ";
+  out << summary.iterations.size() - 1 << " iterations (" << summary.num_successful_steps
+      << " accepted, " << summary.num_unsuccessful_steps << " rejected): ";
   switch (summary.termination_type) {
-    case ceres::CONVERGENCE: out << "converged"; break;
-    case ceres::NO_CONVERGENCE: out << "iteration limit"; break;
-    case ceres::USER_SUCCESS: out << "time limit reached"; break;
-    default: out << summary.message; break;
+    case ceres::CONVERGENCE:
+      out << "converged";
+      break;
+    case ceres::NO_CONVERGENCE:
+      out << "iteration limit";
+      break;
+    case ceres::USER_SUCCESS:
+      out << "time limit reached";
+      break;
+    default:
+      out << summary.message;
+      break;
   }
   return out.str();
 }
@@ -499,13 +516,16 @@ std::vector<std::string> Binding(const SearchState& state) {
         out.push_back("scenario '" + in.objective->scenarios()[i].name +
                       "' did not complete: " + p.evaluation.runs[i].failure);
     }
-    for (const std::string& s : in.objective->DescribeLimitViolations(p.evaluation)) out.push_back(s);
+    for (const std::string& s : in.objective->DescribeLimitViolations(p.evaluation))
+      out.push_back(s);
   }
   for (int i = 0; i < in.family->size(); ++i) {
     const double lo = in.family->lower()[i], hi = in.family->upper()[i];
     if (hi <= lo) continue;
-    if (p.x[i] <= lo + kOnBound * (hi - lo)) out.push_back("at its bound: " + in.family->BoundDescription(i, false));
-    if (p.x[i] >= hi - kOnBound * (hi - lo)) out.push_back("at its bound: " + in.family->BoundDescription(i, true));
+    if (p.x[i] <= lo + kOnBound * (hi - lo))
+      out.push_back("at its bound: " + in.family->BoundDescription(i, false));
+    if (p.x[i] >= hi - kOnBound * (hi - lo))
+      out.push_back("at its bound: " + in.family->BoundDescription(i, true));
   }
   return out;
 }
@@ -524,7 +544,8 @@ SearchResult RunSearch(const SearchInput& in, const ProgressCallback& progress) 
   SearchResult result;
   state.BeginStage("start", "simulation of the starting points");
   for (const auto& s : in.starts) state.At(s.data(), true);
-  result.stages.push_back(state.EndStage(state.best().feasible ? "feasible start" : "no start is feasible"));
+  result.stages.push_back(
+      state.EndStage(state.best().feasible ? "feasible start" : "no start is feasible"));
   if (!state.best().feasible) {
     // Repair from the least violating start: first the cheap constraints.
     state.BeginStage("feasibility", "NLopt LN_COBYLA on the largest constraint violation");
@@ -532,7 +553,8 @@ SearchResult RunSearch(const SearchInput& in, const ProgressCallback& progress) 
     result.stages.push_back(state.EndStage(stop));
   }
   const Point& reference = state.best().feasible ? state.best() : state.least_violating();
-  state.SetReference(reference.simulated && reference.evaluation.ok ? reference.evaluation.objective_m2 : 1.0);
+  state.SetReference(
+      reference.simulated && reference.evaluation.ok ? reference.evaluation.objective_m2 : 1.0);
   result.start_objective_m = state.best().feasible ? state.best().evaluation.objective_m() : kInf;
   const SearchOptions& o = in.problem->search;
   const bool have_point = !state.best().x.empty() || !state.least_violating().x.empty();

@@ -54,8 +54,10 @@ void ReadBounds(const YamlNode& node, design::DesignBounds* b) {
   if (const auto v = node.Optional("D_N_s_per_m")) b->D_N_s_per_m = ReadRange(*v, "N s/m");
   if (const auto v = node.Optional("K_N_per_m")) b->K_N_per_m = ReadRange(*v, "N/m");
   if (const auto v = node.Optional("alpha_per_s")) b->alpha_per_s = ReadRange(*v, "1/s");
-  if (const auto v = node.Optional("max_relative_harmonic")) b->max_relative_harmonic = ReadFraction(*v);
-  if (const auto v = node.Optional("max_relative_coupling")) b->max_relative_coupling = ReadFraction(*v);
+  if (const auto v = node.Optional("max_relative_harmonic"))
+    b->max_relative_harmonic = ReadFraction(*v);
+  if (const auto v = node.Optional("max_relative_coupling"))
+    b->max_relative_coupling = ReadFraction(*v);
 }
 
 void ReadLimits(const YamlNode& node, design::ScenarioLimits* l) {
@@ -89,13 +91,16 @@ void ReadSearch(const YamlNode& node, design::SearchOptions* o) {
   node.CheckKeys({"seed", "global_evaluations", "global_population", "local_evaluations",
                   "refinement_iterations", "threads", "design_dt_s", "max_seconds"});
   if (const auto v = node.Optional("seed")) o->seed = v->Unsigned();
-  if (const auto v = node.Optional("global_evaluations")) o->global_evaluations = ReadCount(*v, 1000000);
+  if (const auto v = node.Optional("global_evaluations"))
+    o->global_evaluations = ReadCount(*v, 1000000);
   if (const auto v = node.Optional("global_population")) {
     o->global_population = ReadCount(*v, 100000);
     if (o->global_population == 1) v->Fail("expected 0 (automatic) or a population >= 2");
   }
-  if (const auto v = node.Optional("local_evaluations")) o->local_evaluations = ReadCount(*v, 1000000);
-  if (const auto v = node.Optional("refinement_iterations")) o->refinement_iterations = ReadCount(*v, 10000);
+  if (const auto v = node.Optional("local_evaluations"))
+    o->local_evaluations = ReadCount(*v, 1000000);
+  if (const auto v = node.Optional("refinement_iterations"))
+    o->refinement_iterations = ReadCount(*v, 10000);
   if (const auto v = node.Optional("threads")) o->threads = ReadCount(*v, 1024);
   if (const auto v = node.Optional("design_dt_s")) o->design_dt_s = v->NonNegative("s");
   if (const auto v = node.Optional("max_seconds")) o->max_seconds = v->NonNegative("s");
@@ -107,7 +112,8 @@ void ReadAcceptance(const YamlNode& node, design::AcceptanceOptions* a) {
     a->certifier.initial_intervals = ReadCount(*v, 1000000);
     if (a->certifier.initial_intervals < 1) v->Fail("expected at least 1 interval");
   }
-  if (const auto v = node.Optional("max_tightening_rounds")) a->max_tightening_rounds = ReadCount(*v, 10);
+  if (const auto v = node.Optional("max_tightening_rounds"))
+    a->max_tightening_rounds = ReadCount(*v, 10);
 }
 
 // A design scenario is a scenario file's fields without leg, gait and
@@ -120,7 +126,8 @@ design::DesignScenario ReadDesignScenario(const YamlNode& node, const YamlNode& 
   for (const char* key : {"leg", "gait", "schedule"}) {
     if (const auto v = node.Optional(key)) {
       v->Fail(std::string("a design scenario takes the problem's ") + key +
-              (std::string(key) == "schedule" ? " (the one being designed)" : " (top-level `" + std::string(key) + "`)") +
+              (std::string(key) == "schedule" ? " (the one being designed)"
+                                              : " (top-level `" + std::string(key) + "`)") +
               "; remove it here");
     }
   }
@@ -152,8 +159,9 @@ DesignProblem ReadDesignProblem(const YamlNode& root) {
     f->CheckKeys({"harmonics", "structure"});
     if (const auto h = f->Optional("harmonics")) p.family.harmonics = ReadCount(*h, 8);
     if (const auto s = f->Optional("structure")) {
-      p.family.structure = s->OneOf({"diagonal", "full"}) == "full" ? design::MatrixStructure::kFull
-                                                                   : design::MatrixStructure::kDiagonal;
+      p.family.structure = s->OneOf({"diagonal", "full"}) == "full"
+                               ? design::MatrixStructure::kFull
+                               : design::MatrixStructure::kDiagonal;
     }
   }
   if (const auto b = root.Optional("bounds")) ReadBounds(*b, &p.bounds);
@@ -161,8 +169,9 @@ DesignProblem ReadDesignProblem(const YamlNode& root) {
   if (const auto v = root.Optional("conditions")) {
     const std::string set = v->OneOf({"rederived", "paper", "both"});
     if (set != "rederived") {
-      v->Fail("only 'rederived' can be designed for: the paper's C4p is a total time derivative "
-              "and fails somewhere in every period of every periodic schedule (SPEC 8)");
+      v->Fail(
+          "only 'rederived' can be designed for: the paper's C4p is a total time derivative "
+          "and fails somewhere in every period of every periodic schedule (SPEC 8)");
     }
   }
   if (const auto v = root.Optional("design_samples")) {
@@ -184,7 +193,8 @@ DesignProblem ReadDesignProblem(const YamlNode& root) {
   if (const auto l = root.Optional("limits")) ReadLimits(*l, &p.limits);
   if (const auto s = root.Optional("start")) p.start = ReadStart(*s);
   const YamlNode scenarios = root.Required("scenarios");
-  for (const YamlNode& s : scenarios.Elements(1)) p.scenarios.push_back(ReadDesignScenario(s, root));
+  for (const YamlNode& s : scenarios.Elements(1))
+    p.scenarios.push_back(ReadDesignScenario(s, root));
   if (const auto s = root.Optional("search")) ReadSearch(*s, &p.search);
   if (const auto a = root.Optional("acceptance")) ReadAcceptance(*a, &p.acceptance);
   if (const auto v = root.Optional("constant_baseline")) p.constant_baseline = v->Bool();
@@ -200,7 +210,8 @@ DesignProblem LoadDesignProblemYaml(const std::string& path) {
 }
 
 DesignProblem DefaultDesignProblem() {
-  return ReadDesignProblem(YamlNode::LoadString(DefaultDesignProblemText(), kDefaultDesignProblemName));
+  return ReadDesignProblem(
+      YamlNode::LoadString(DefaultDesignProblemText(), kDefaultDesignProblemName));
 }
 
 }  // namespace vic::io

@@ -1,8 +1,11 @@
 // Tests of the exports (io/design_export.h) and of `vic design` and `vic
 // export` as a user runs them: every format round-trips, the exported table
-// re-verifies, the certificate's SHA-256 is the CSV's, the C header is C,
+// re-verifies, the exported schedule file is re-loaded by `vic verify` and
+// `vic simulate`, the certificate's SHA-256 is the CSV's, the C header is C,
 // an infeasible problem ends with the binding constraints and exit code 1
 // and writes nothing, and nothing is overwritten without --force.
+
+#include "vic/io/design_export.h"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -18,7 +21,6 @@
 #include "vic/designer/objective.h"
 #include "vic/designer/thread_pool.h"
 #include "vic/gain_table.h"
-#include "vic/io/design_export.h"
 #include "vic/io/design_problem_yaml.h"
 #include "vic/io/input_error.h"
 #include "vic/io/schedule_io.h"
@@ -65,9 +67,9 @@ design::DesignProblem ReducedProblem() {
 // A schedule of the paper leg's family that passes every check of the
 // reduced problem: H inside Assumption 3's band, stiff, slowly varying.
 ImpedanceSchedule GoodSchedule(bool full) {
-  ImpedanceSchedule s = ConstantSchedule(Vector3d(0.2, 0.21, 0.22).asDiagonal(),
-                                         Vector3d(30, 32, 34).asDiagonal(),
-                                         Vector3d(8000, 8100, 8200).asDiagonal(), 5, 2 * M_PI);
+  ImpedanceSchedule s =
+      ConstantSchedule(Vector3d(0.2, 0.21, 0.22).asDiagonal(), Vector3d(30, 32, 34).asDiagonal(),
+                       Vector3d(8000, 8100, 8200).asDiagonal(), 5, 2 * M_PI);
   s.H.cos_coeff = {0.01 * Matrix3d::Identity()};
   s.H.sin_coeff = {Matrix3d::Zero()};
   s.D.cos_coeff = {Matrix3d::Zero()};
@@ -81,10 +83,12 @@ ImpedanceSchedule GoodSchedule(bool full) {
   return s;
 }
 
-ExportRecord Record(const design::DesignProblem& p, const ImpedanceSchedule& s, design::ThreadPool* pool) {
+ExportRecord Record(const design::DesignProblem& p, const ImpedanceSchedule& s,
+                    design::ThreadPool* pool) {
   TrajectoryProfile profile;
   std::string why;
-  EXPECT_TRUE(ComputeTrajectoryProfile(p.leg, CycloidGait(p.gait), p.trajectory_step_s, &profile, &why));
+  EXPECT_TRUE(
+      ComputeTrajectoryProfile(p.leg, CycloidGait(p.gait), p.trajectory_step_s, &profile, &why));
   const design::TrackingObjective validation(p, 0.0, pool);
   const design::Assessment a = design::Assess(p, s, profile, validation, "test schedule");
   std::vector<sim::Scenario> scenarios;
@@ -105,7 +109,8 @@ RunResult Vic(const std::string& args, const TempDir& dir) {
   if (pipe == nullptr) return r;
   std::array<char, 4096> buffer;
   size_t n;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    r.out.append(buffer.data(), n);
   const int status = ::pclose(pipe);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.err = ReadText(err_path);
@@ -164,7 +169,8 @@ TEST_P(Exports, EveryFormatRoundTrips) {
   }
 
   // The robot parameter file and the C header hold the CSV's numbers.
-  const RobotGainTable params = ParseRobotParamsYaml(ReadText(paths.params_yaml), paths.params_yaml);
+  const RobotGainTable params =
+      ParseRobotParamsYaml(ReadText(paths.params_yaml), paths.params_yaml);
   const RobotGainTable header = ParseGainTableHeader(ReadText(paths.c_header), paths.c_header);
   const std::string csv_sha = Sha256Hex(ReadText(paths.table_csv));
   for (const RobotGainTable* t : {&params, &header}) {
@@ -184,7 +190,8 @@ TEST_P(Exports, EveryFormatRoundTrips) {
 
   // The certificate: verdicts, eps, margins and times, the table's SHA-256
   // and those of the other files, the validation metrics.
-  const CertificateSummary c = ParseCertificateJson(ReadText(paths.certificate_json), paths.certificate_json);
+  const CertificateSummary c =
+      ParseCertificateJson(ReadText(paths.certificate_json), paths.certificate_json);
   EXPECT_TRUE(c.certified);
   EXPECT_EQ(c.status, "certified");
   EXPECT_EQ(c.eps, p.eps);
@@ -202,7 +209,8 @@ TEST_P(Exports, EveryFormatRoundTrips) {
   ASSERT_EQ(c.validation.size(), 1u);
   EXPECT_TRUE(c.validation[0].ok);
   EXPECT_EQ(c.validation[0].rms_error_m, record.assessment.validation.runs[0].rms_error_m);
-  EXPECT_EQ(c.validation[0].peak_contact_force_N, record.assessment.validation.runs[0].peak_contact_force_N);
+  EXPECT_EQ(c.validation[0].peak_contact_force_N,
+            record.assessment.validation.runs[0].peak_contact_force_N);
   EXPECT_EQ(c.validation_objective_m, record.assessment.validation.objective_m());
   EXPECT_EQ(c.files["schedule"]["sha256"], Sha256Hex(ReadText(paths.schedule_yaml)));
   EXPECT_EQ(c.files["robot_params"]["sha256"], Sha256Hex(ReadText(paths.params_yaml)));
@@ -240,10 +248,13 @@ TEST(Exports, TheHeaderIsC) {
   const ExportPaths paths = ExportPathsForPrefix(dir / "gains");
   WriteExports(paths, {"header"}, s, 100.0, Record(p, s, &pool), false);
   const std::string c = dir / "use.c";
-  WriteText(c, "#include \"gains.h\"\n"
-               "double k(int tick) { return vic_gain_table_K_N_per_m[tick % VIC_GAIN_TABLE_ROWS][0]; }\n"
-               "int certified(void) { return VIC_GAIN_TABLE_CERTIFIED; }\n");
-  const std::string command = "cc -std=c99 -Wall -Werror -pedantic -c " + c + " -o " + (dir / "use.o") + " 2>&1";
+  WriteText(
+      c,
+      "#include \"gains.h\"\n"
+      "double k(int tick) { return vic_gain_table_K_N_per_m[tick % VIC_GAIN_TABLE_ROWS][0]; }\n"
+      "int certified(void) { return VIC_GAIN_TABLE_CERTIFIED; }\n");
+  const std::string command =
+      "cc -std=c99 -Wall -Werror -pedantic -c " + c + " -o " + (dir / "use.o") + " 2>&1";
   EXPECT_EQ(std::system(command.c_str()), 0) << command;
 }
 
@@ -256,7 +267,8 @@ TEST(Exports, AnUncertifiedScheduleSaysSoInEveryFile) {
   TempDir dir("uncertified");
   const ExportPaths paths = ExportPathsForPrefix(dir / "paper");
   WriteExports(paths, {"all"}, s, 10.0, record, false);
-  for (const std::string& f : {paths.schedule_yaml, paths.table_csv, paths.params_yaml, paths.c_header})
+  for (const std::string& f :
+       {paths.schedule_yaml, paths.table_csv, paths.params_yaml, paths.c_header})
     EXPECT_NE(ReadText(f).find("NOT CERTIFIED"), std::string::npos) << f;
   EXPECT_FALSE(ParseRobotParamsYaml(ReadText(paths.params_yaml), "").certified);
   EXPECT_FALSE(ParseGainTableHeader(ReadText(paths.c_header), "").certified);
@@ -283,10 +295,12 @@ TEST(Exports, NothingIsOverwrittenWithoutForce) {
 
 TEST(Readers, NameTheFileAndFieldOfBadInput) {
   try {
-    ParseRobotParamsYaml("vic_gain_schedule: {format_version: 1, certified: true, rate_Hz: -5}", "p.yaml");
+    ParseRobotParamsYaml("vic_gain_schedule: {format_version: 1, certified: true, rate_Hz: -5}",
+                         "p.yaml");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("p.yaml: vic_gain_schedule.rate_Hz"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("p.yaml: vic_gain_schedule.rate_Hz"), std::string::npos)
+        << e.what();
   }
   EXPECT_THROW(ParseCertificateJson("{\"format\": \"vic-certificate\"", "c.json"), InputError);
   EXPECT_THROW(ParseGainTableHeader("#define VIC_GAIN_TABLE_ROWS 3\n", "g.h"), InputError);
@@ -305,9 +319,9 @@ TEST(DesignCli, DesignsCertifiesAndExportsAReducedProblemThatReverifies) {
   EXPECT_NE(r.out.find("ratio variable / constant"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("paper Table 1 schedule: INFEASIBLE"), std::string::npos) << r.out;
   EXPECT_NE(r.err.find("[variable] refinement"), std::string::npos) << r.err;  // progress
-  for (const char* f : {"schedule.yaml", "gain_table.csv", "robot_params.yaml", "gain_table.h",
-                        "certificate.json", "constant_schedule.yaml", "report.txt", "schedule.png",
-                        "margins.png", "validation.png"}) {
+  for (const char* f :
+       {"schedule.yaml", "gain_table.csv", "robot_params.yaml", "gain_table.h", "certificate.json",
+        "constant_schedule.yaml", "report.txt", "schedule.png", "margins.png", "validation.png"}) {
     EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
   }
   // `vic verify` re-certifies the exported schedule file and table.
@@ -315,6 +329,20 @@ TEST(DesignCli, DesignsCertifiesAndExportsAReducedProblemThatReverifies) {
   EXPECT_EQ(v.exit_code, 0) << v.out << v.err;
   v = Vic("verify --table " + out + "/gain_table.csv --eps 0.001", dir);
   EXPECT_EQ(v.exit_code, 0) << v.out << v.err;
+  // `vic simulate` runs a scenario that names the exported schedule file.
+  WriteText(dir / "scenario.yaml",
+            "leg: {links: {hip: {length_m: 0.15, mass_kg: 1.0}, thigh: {length_m: 0.32, mass_kg: "
+            "0.4},\n       calf: {length_m: 0.32, mass_kg: 0.4}}, torque_limit_Nm: [15, 15, 15]}\n"
+            "gait: {period_s: 1.0, swing_s: 0.25, x_start_m: -0.1, x_end_m: 0.1, z_stance_m: "
+            "-0.482,\n       height_m: 0.15, y_m: -0.15}\n"
+            "schedule: out/schedule.yaml\n"
+            "environment: {kind: stance-force}\n"
+            "controller: {rate_Hz: 500, torque_limits: true}\n"
+            "integration: {duration_s: 0.3, dt_s: 1.0e-4}\n");
+  const RunResult sim =
+      Vic("simulate " + (dir / "scenario.yaml") + " --out " + (dir / "run") + " --no-plots", dir);
+  EXPECT_EQ(sim.exit_code, 0) << sim.out << sim.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "run.csv"));
   // The certificate's table digest is the CSV's.
   const CertificateSummary c = ParseCertificateJson(ReadText(out + "/certificate.json"), "");
   EXPECT_EQ(c.table_sha256, Sha256Hex(ReadText(out + "/gain_table.csv")));
@@ -352,7 +380,8 @@ TEST(ExportCli, RefusesAnUncertifiedScheduleUnlessAllowed) {
   const std::string problem = dir / "reduced.yaml";
   WriteText(problem, kReducedProblem);
   const std::string paper = std::string(VIC_SOURCE_DIR) + "/data/paper_schedule.yaml";
-  RunResult r = Vic("export " + paper + " --rate 10 --out " + (dir / "paper") + " --problem " + problem, dir);
+  RunResult r =
+      Vic("export " + paper + " --rate 10 --out " + (dir / "paper") + " --problem " + problem, dir);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.out.find("A3.lower"), std::string::npos) << r.out;
   EXPECT_EQ(dir.Files(), std::vector<std::string>{"reduced.yaml"});

@@ -3,6 +3,9 @@
 // search and the acceptance, on a reduced problem (one 0.4 s scenario:
 // swing and touch-down on stiff ground) that runs in about a second.
 
+#include "vic/designer/designer.h"
+
+#include <ceres/jet.h>
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -10,13 +13,10 @@
 #include <random>
 #include <stdexcept>
 
-#include <ceres/jet.h>
-
 #include "test_support.h"
 #include "vic/designer/acceptance.h"
 #include "vic/designer/autodiff.h"
 #include "vic/designer/design_constraints.h"
-#include "vic/designer/designer.h"
 #include "vic/designer/objective.h"
 #include "vic/designer/schedule_family.h"
 #include "vic/designer/search.h"
@@ -62,7 +62,8 @@ DesignProblem ReducedProblem() {
 TrajectoryProfile Profile(const DesignProblem& p) {
   TrajectoryProfile profile;
   std::string why;
-  EXPECT_TRUE(ComputeTrajectoryProfile(p.leg, CycloidGait(p.gait), p.trajectory_step_s, &profile, &why))
+  EXPECT_TRUE(
+      ComputeTrajectoryProfile(p.leg, CycloidGait(p.gait), p.trajectory_step_s, &profile, &why))
       << why;
   return profile;
 }
@@ -135,7 +136,8 @@ TEST(ScheduleFamily, JetDecodeCarriesTheDerivative) {
     xm[j] -= h;
     const ImpedanceSchedule sp = f.Decode(xp), sm = f.Decode(xm);
     const double fd = ((sp.K.Evaluate(sp.omega_rad_per_s, 0.3)(0, 1) + sp.alpha) -
-                       (sm.K.Evaluate(sm.omega_rad_per_s, 0.3)(0, 1) + sm.alpha)) / (2 * h);
+                       (sm.K.Evaluate(sm.omega_rad_per_s, 0.3)(0, 1) + sm.alpha)) /
+                      (2 * h);
     EXPECT_NEAR(k01.v[0], fd, 1e-6 * std::max(1.0, std::abs(fd))) << f.names()[j];
   }
 }
@@ -169,12 +171,13 @@ TEST(DesignConstraints, EqualTheConditionMarginsAtTheSamples) {
         const double t = profile.step_s * j;
         if (t < info.begin_s - 1e-12 || t >= info.end_s - 1e-12) continue;
         double lower, upper;
-        Assumption3Margins(s.H.Evaluate(s.omega_rad_per_s, t), profile.me_min_kg[j], profile.me_max_kg[j],
-                           p.eps, &lower, &upper);
+        Assumption3Margins(s.H.Evaluate(s.omega_rad_per_s, t), profile.me_min_kg[j],
+                           profile.me_max_kg[j], p.eps, &lower, &upper);
         worst = std::max(worst, -(info.id == ConditionId::kA3Lower ? lower : upper) / info.scale);
       }
     }
-    EXPECT_NEAR(g[i], worst, 1e-9 * std::max(1.0, std::abs(worst))) << ConditionName(info.id) << " run " << i;
+    EXPECT_NEAR(g[i], worst, 1e-9 * std::max(1.0, std::abs(worst)))
+        << ConditionName(info.id) << " run " << i;
   }
 }
 
@@ -216,8 +219,9 @@ TEST(DesignConstraints, DescribeNamesTheViolatedConditionAndWhen) {
   const ScheduleFamily f(p.family, p.bounds, p.omega_rad_per_s());
   const DesignConstraints c(p, f, profile, 32, ExtraMargins{});
   // H far below lambda_min(M_e) = 0.13 kg: Assumption 3 fails everywhere.
-  const ImpedanceSchedule s = ConstantSchedule(0.06 * Matrix3d::Identity(), 30 * Matrix3d::Identity(),
-                                               600 * Matrix3d::Identity(), 5, p.omega_rad_per_s());
+  const ImpedanceSchedule s =
+      ConstantSchedule(0.06 * Matrix3d::Identity(), 30 * Matrix3d::Identity(),
+                       600 * Matrix3d::Identity(), 5, p.omega_rad_per_s());
   std::vector<double> g(c.size());
   c.Evaluate(s, g.data());
   const std::vector<std::string> lines = c.Describe(g.data(), 0.0);
@@ -233,9 +237,10 @@ TEST(ThreadPool, RunsEveryTaskOnceAndRethrowsTheFirstError) {
   std::vector<std::atomic<int>> hits(100);
   pool.ParallelFor(100, [&](int i) { hits[i]++; });
   for (const auto& h : hits) EXPECT_EQ(h.load(), 1);
-  EXPECT_THROW(pool.ParallelFor(10, [](int i) {
-                 if (i == 7) throw std::runtime_error("task 7");
-               }),
+  EXPECT_THROW(pool.ParallelFor(10,
+                                [](int i) {
+                                  if (i == 7) throw std::runtime_error("task 7");
+                                }),
                std::runtime_error);
   // Still usable afterwards.
   std::atomic<int> sum{0};
@@ -315,8 +320,9 @@ TEST(TrackingObjective, DoesNotDependOnTheThreadCount) {
   // Two scenarios so that there is something to run in parallel.
   p.scenarios.push_back(p.scenarios[0]);
   p.scenarios[1].scenario.controller_model = ScaleMasses(p.leg, {1.2, 0.8, 1.2});
-  const ImpedanceSchedule s = ConstantSchedule(0.2 * Matrix3d::Identity(), 24 * Matrix3d::Identity(),
-                                               8000 * Matrix3d::Identity(), 5, p.omega_rad_per_s());
+  const ImpedanceSchedule s =
+      ConstantSchedule(0.2 * Matrix3d::Identity(), 24 * Matrix3d::Identity(),
+                       8000 * Matrix3d::Identity(), 5, p.omega_rad_per_s());
   ThreadPool one(1), three(3);
   const Evaluation a = TrackingObjective(p, 1e-3, &one).Evaluate(s);
   const Evaluation b = TrackingObjective(p, 1e-3, &three).Evaluate(s);
@@ -423,7 +429,8 @@ TEST(Design, ReducedProblemIsCertifiedAndNoWorseThanConstant) {
   const DesignProblem p = ReducedProblem();
   const DesignResult r = Design(p, nullptr);
   ASSERT_TRUE(r.constant.has_value());
-  ASSERT_TRUE(r.variable.accepted) << (r.variable.assessment.reasons.empty() ? "" : r.variable.assessment.reasons[0]);
+  ASSERT_TRUE(r.variable.accepted)
+      << (r.variable.assessment.reasons.empty() ? "" : r.variable.assessment.reasons[0]);
   ASSERT_TRUE(r.constant->accepted);
   EXPECT_TRUE(r.variable.assessment.certified);
   EXPECT_EQ(r.variable.assessment.overall, Verdict::kCertified);
@@ -433,7 +440,8 @@ TEST(Design, ReducedProblemIsCertifiedAndNoWorseThanConstant) {
   // The accepted schedule re-certifies independently, for all t.
   CertifierOptions o;
   o.eps = p.eps;
-  for (const ConditionResult& c : CertifySchedule(r.variable.assessment.schedule, ConditionSet::kRederived, o))
+  for (const ConditionResult& c :
+       CertifySchedule(r.variable.assessment.schedule, ConditionSet::kRederived, o))
     EXPECT_EQ(c.verdict, Verdict::kCertified) << ConditionName(c.id);
   // The paper's Table 1 schedule is infeasible for the reasons of SPEC 8.
   EXPECT_FALSE(r.paper.accepted());

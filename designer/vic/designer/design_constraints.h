@@ -100,7 +100,7 @@ class DesignConstraints {
   std::vector<ConditionId> conditions_;  ///< schedule conditions, C1 excluded
   std::vector<double> times_;            ///< design sample times, s
   TrigTable design_table_, profile_table_;
-  std::vector<int> group_begin_;         ///< first sample of each run (plus end)
+  std::vector<int> group_begin_;  ///< first sample of each run (plus end)
   std::vector<int> profile_group_begin_;
   std::vector<ConstraintInfo> info_;
 };

@@ -63,10 +63,10 @@ struct PositiveRange {
 /// is bounded relative to the constant diagonal, which keeps the box
 /// meaningful whatever the magnitudes.
 struct DesignBounds {
-  PositiveRange H_kg{0.05, 1.0};             ///< each diagonal entry of H0, kg
-  PositiveRange D_N_s_per_m{1.0, 500.0};     ///< each diagonal entry of D0, N s/m
-  PositiveRange K_N_per_m{10.0, 20000.0};    ///< each diagonal entry of K0, N/m
-  PositiveRange alpha_per_s{0.1, 100.0};     ///< alpha, 1/s
+  PositiveRange H_kg{0.05, 1.0};           ///< each diagonal entry of H0, kg
+  PositiveRange D_N_s_per_m{1.0, 500.0};   ///< each diagonal entry of D0, N s/m
+  PositiveRange K_N_per_m{10.0, 20000.0};  ///< each diagonal entry of K0, N/m
+  PositiveRange alpha_per_s{0.1, 100.0};   ///< alpha, 1/s
   /// Each harmonic coefficient entry (i, j) of A = H, D, K is bounded by
   /// this fraction of sqrt(A0_ii A0_jj): 0.9 lets a gain swing to 10 % of
   /// its mean with one harmonic. In [0, 1).
@@ -171,8 +171,8 @@ struct AcceptanceOptions {
 
 struct DesignProblem {
   std::string name = "design";
-  LegModel leg;             ///< the plant of every scenario
-  GaitParameters gait;      ///< the desired gait; w = 2 pi / gait.period_s
+  LegModel leg;         ///< the plant of every scenario
+  GaitParameters gait;  ///< the desired gait; w = 2 pi / gait.period_s
   ScheduleFamilyOptions family;
   DesignBounds bounds;
   /// Margin of every condition: lambda_min(S) >= eps at the design samples

@@ -42,10 +42,10 @@ struct FamilyDesign {
   /// When infeasible: what binds (constraints, limits, bounds).
   std::vector<std::string> binding;
   int tightening_rounds = 0;
-  int design_samples = 0;      ///< of the last round
-  ExtraMargins extra_margin{};  ///< of the last round, per condition (its unit)
-  ScenarioLimits design_limits;  ///< the search's limits in the last round
-  std::vector<double> x;         ///< decision vector of the result
+  int design_samples = 0;           ///< of the last round
+  ExtraMargins extra_margin{};      ///< of the last round, per condition (its unit)
+  ScenarioLimits design_limits;     ///< the search's limits in the last round
+  std::vector<double> x;            ///< decision vector of the result
   double start_objective_m = 0.0;   ///< sqrt(J) of the feasible start, design dt
   double design_objective_m = 0.0;  ///< sqrt(J) of the result, design dt
   Evaluation design_evaluation;

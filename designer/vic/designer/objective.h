@@ -32,12 +32,12 @@ namespace vic::design {
 
 /// One scenario's run under one schedule.
 struct ScenarioRun {
-  bool ok = false;         ///< ran to the end (no divergence)
-  std::string failure;     ///< why not, with the time
-  int samples = 0;         ///< sample times reached (N_s when ok)
-  double mean_square = 0.0;   ///< (1/N_s) sum_k of the bracket above, m^2
-  double rms_error_m = 0.0;   ///< sqrt((1/N_s) sum_k |e(t_k)|^2), m
-  double max_error_m = 0.0;   ///< max_k |e(t_k)|, m
+  bool ok = false;                 ///< ran to the end (no divergence)
+  std::string failure;             ///< why not, with the time
+  int samples = 0;                 ///< sample times reached (N_s when ok)
+  double mean_square = 0.0;        ///< (1/N_s) sum_k of the bracket above, m^2
+  double rms_error_m = 0.0;        ///< sqrt((1/N_s) sum_k |e(t_k)|^2), m
+  double max_error_m = 0.0;        ///< max_k |e(t_k)|, m
   double rms_force_error_N = 0.0;  ///< at the samples, N
   /// Largest contact force |f| over every step of the run, N.
   double peak_contact_force_N = 0.0;
@@ -97,9 +97,8 @@ class TrackingObjective {
   /// that order, x family.size()): the value at the step where each maximum
   /// occurs, differentiated. Returns false if a run did not complete (r is
   /// then incomplete).
-  bool Residuals(const ScheduleFamily& family, const double* x, double* residuals,
-                 double* jacobian, Evaluation* evaluation,
-                 std::vector<double>* limit_gradient = nullptr) const;
+  bool Residuals(const ScheduleFamily& family, const double* x, double* residuals, double* jacobian,
+                 Evaluation* evaluation, std::vector<double>* limit_gradient = nullptr) const;
 
   /// value / limit - 1 for each limit of each run that exceeds it, as text:
   /// "scenario 'ground': peak contact force 41.2 N > limit 35 N".

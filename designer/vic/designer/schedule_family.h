@@ -69,7 +69,7 @@ class ScheduleFamily {
   ScheduleFamilyOptions options_;
   DesignBounds bounds_;
   double omega_;
-  PositiveRange range_[3];  ///< H, D, K constant diagonal
+  PositiveRange range_[3];      ///< H, D, K constant diagonal
   std::vector<Entry> entries_;  ///< the diagonal entries, then (full) the off-diagonal ones
   std::vector<double> lower_, upper_;
   std::vector<std::string> names_;
@@ -92,7 +92,9 @@ ImpedanceScheduleT<T> ScheduleFamily::Decode(const T* x) const {
       root[i] = sqrt(diagonal[i]);
     }
     // sqrt(A0_ii A0_jj): the entry's scale (A0_ii itself on the diagonal).
-    auto scale = [&](const Entry& e) { return e.i == e.j ? diagonal[e.i] : T(root[e.i] * root[e.j]); };
+    auto scale = [&](const Entry& e) {
+      return e.i == e.j ? diagonal[e.i] : T(root[e.i] * root[e.j]);
+    };
     auto put = [](Mat3<T>* A, const Entry& e, const T& v) {
       (*A)(e.i, e.j) = v;
       (*A)(e.j, e.i) = v;
@@ -103,8 +105,10 @@ ImpedanceScheduleT<T> ScheduleFamily::Decode(const T* x) const {
     a.cos_coeff.assign(N, Mat3<T>::Zero());
     a.sin_coeff.assign(N, Mat3<T>::Zero());
     for (int k = 0; k < N; ++k) {
-      for (int q = 0; q < n_entries; ++q) put(&a.cos_coeff[k], entries_[q], x[p++] * scale(entries_[q]));
-      for (int q = 0; q < n_entries; ++q) put(&a.sin_coeff[k], entries_[q], x[p++] * scale(entries_[q]));
+      for (int q = 0; q < n_entries; ++q)
+        put(&a.cos_coeff[k], entries_[q], x[p++] * scale(entries_[q]));
+      for (int q = 0; q < n_entries; ++q)
+        put(&a.sin_coeff[k], entries_[q], x[p++] * scale(entries_[q]));
     }
   }
   s.alpha = LogMap(x[p], bounds_.alpha_per_s);

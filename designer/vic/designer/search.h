@@ -41,8 +41,8 @@ namespace vic::design {
 
 /// What a long search reports as it goes (SearchOptions never prints).
 struct SearchProgress {
-  std::string label;  ///< which search: "constant", "variable", ...
-  std::string stage;  ///< "feasibility", "global", "local", "refinement"
+  std::string label;            ///< which search: "constant", "variable", ...
+  std::string stage;            ///< "feasibility", "global", "local", "refinement"
   long simulations = 0;         ///< scenario runs so far in this search
   double best_objective_m = 0;  ///< sqrt(J) of the best feasible point (inf: none yet)
   bool feasible = false;        ///< a feasible point is known
@@ -55,15 +55,15 @@ using ProgressCallback = std::function<void(const SearchProgress&)>;
 /// One stage, for reports.
 struct StageReport {
   std::string stage, algorithm;
-  long simulations = 0;        ///< scenario runs (a Jacobian chunk counts one)
-  long cheap_rejections = 0;   ///< candidates rejected without a simulation
+  long simulations = 0;       ///< scenario runs (a Jacobian chunk counts one)
+  long cheap_rejections = 0;  ///< candidates rejected without a simulation
   double objective_before_m = 0.0, objective_after_m = 0.0;  ///< sqrt(J), inf = none feasible
   double seconds = 0.0;
   std::string stop_reason;
 };
 
 struct SearchInput {
-  const DesignProblem* problem = nullptr;        ///< limits and options used
+  const DesignProblem* problem = nullptr;  ///< limits and options used
   const ScheduleFamily* family = nullptr;
   const DesignConstraints* constraints = nullptr;
   const TrackingObjective* objective = nullptr;  ///< at the design dt
@@ -84,7 +84,7 @@ struct SearchResult {
   bool feasible = false;  ///< x satisfies every constraint and limit, its runs completed
   std::vector<double> x;  ///< best feasible point (or, if infeasible, the least violating)
   ImpedanceSchedule schedule;
-  Evaluation evaluation;  ///< at x, design dt
+  Evaluation evaluation;           ///< at x, design dt
   double start_objective_m = 0.0;  ///< sqrt(J) of the best feasible start (inf: none)
   std::vector<StageReport> stages;
   /// When infeasible: the constraints, limits and bounds that bind.

@@ -41,11 +41,10 @@
 // Every writer is atomic and refuses to replace a file without `overwrite`.
 
 #include <array>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "vic/certifier.h"
 #include "vic/designer/acceptance.h"
@@ -76,9 +75,9 @@ struct RobotGainTable {
 
 /// What the certificate records besides the certifier's results.
 struct ExportRecord {
-  std::string tool;            ///< "vic 0.1.0"
-  std::string schedule_source; ///< where the schedule came from
-  std::string problem;         ///< the design problem whose checks and scenarios were used
+  std::string tool;               ///< "vic 0.1.0"
+  std::string schedule_source;    ///< where the schedule came from
+  std::string problem;            ///< the design problem whose checks and scenarios were used
   design::Assessment assessment;  ///< certification and validation of the schedule
   /// Validation scenarios as run: name, dt, duration.
   std::vector<sim::Scenario> scenarios;
@@ -116,7 +115,8 @@ const std::vector<std::string>& ExportFormats();
 /// certificate, written last, lists the SHA-256 of every file written with
 /// it. Every target is checked for clashes before anything is written.
 /// Returns the paths written. Throws InputError.
-std::vector<std::string> WriteExports(const ExportPaths& paths, const std::vector<std::string>& formats,
+std::vector<std::string> WriteExports(const ExportPaths& paths,
+                                      const std::vector<std::string>& formats,
                                       const ImpedanceSchedule& s, double rate_Hz,
                                       const ExportRecord& record, bool overwrite);
 
