@@ -66,8 +66,10 @@ void WritePlotPng(const std::string& path, const std::string& title,
      << " noenhanced\n";  // figure titles carry file names: no subscripts
   int index = 0;
   for (const PlotPanel& panel : panels) {
-    gp << "set title " << Quote(panel.title) << "\nset xlabel " << Quote(panel.xlabel)
-       << "\nset ylabel " << Quote(panel.ylabel) << "\nplot ";
+    // Titles and axis labels are plain text (names like lambda_min must not
+    // turn into subscripts); series labels keep enhanced text (x_d).
+    gp << "set title " << Quote(panel.title) << " noenhanced\nset xlabel " << Quote(panel.xlabel)
+       << " noenhanced\nset ylabel " << Quote(panel.ylabel) << " noenhanced\nplot ";
     for (size_t k = 0; k < panel.series.size(); ++k) {
       const PlotSeries& s = panel.series[k];
       if (k) gp << ", ";
