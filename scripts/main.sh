@@ -7,10 +7,10 @@ scripts/setup.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$(nproc)" --target vic
 if [ $# -eq 0 ]; then
-  # The paper's two simulations (Figs. 4-7 free, Figs. 8-11 with 0.3 N in
-  # stance) into out/; re-running the demo replaces its own outputs.
+  # The main job: design, certify, validate and export a schedule for the
+  # default problem (data/default_design.yaml, built into vic) into
+  # out/design/; re-running the demo replaces its own outputs.
   mkdir -p out
-  build/vic simulate --paper free --out out/paper_free --force
-  exec build/vic simulate --paper stance-force --out out/paper_stance_force --force
+  exec build/vic design --out out/design --force
 fi
 exec build/vic "$@"
