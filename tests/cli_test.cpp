@@ -30,7 +30,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kVic = std::string(VIC_BINARY_DIR) + "/vic";
 const std::string kData = std::string(VIC_SOURCE_DIR) + "/data/";
 
 using vic::testing::ReadText;
@@ -45,24 +44,8 @@ struct Result {
 // Runs `vic <args>` through the shell (from `cwd` when given); captures
 // stdout, stderr and the exit code.
 Result Vic(const std::string& args, const std::string& cwd = "") {
-  static int counter = 0;
-  const std::string err_path =
-      (fs::temp_directory_path() /
-       ("vic_cli_test_stderr_" + std::to_string(::getpid()) + "_" + std::to_string(counter++)))
-          .string();
-  std::string command = kVic + " " + args + " 2>" + err_path;
-  if (!cwd.empty()) command = "cd " + cwd + " && " + command;
-  Result r;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return r;
-  char buffer[4096];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
-  const int status = ::pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = ReadText(err_path);
-  fs::remove(err_path);
-  return r;
+  const vic::testing::CommandResult c = vic::testing::RunVic(args, cwd);
+  return {c.exit_code, c.out, c.err};
 }
 
 void ExpectFailure(const Result& r, const std::vector<std::string>& words,

@@ -25,6 +25,7 @@
 #include "vic/io/input_error.h"
 #include "vic/io/schedule_io.h"
 #include "vic/io/yaml_util.h"
+#include "reduced_design_problem.h"
 
 namespace vic::io {
 namespace {
@@ -33,32 +34,8 @@ using testing::ReadText;
 using testing::TempDir;
 using testing::WriteText;
 
-const std::string kVic = std::string(VIC_BINARY_DIR) + "/vic";
 
-// The reduced problem of designer_test (0.4 s on stiff ground).
-const char* const kReducedProblem = R"(
-name: reduced test problem
-leg:
-  name: test leg
-  links:
-    hip: {length_m: 0.15, mass_kg: 1.0}
-    thigh: {length_m: 0.32, mass_kg: 0.4}
-    calf: {length_m: 0.32, mass_kg: 0.4}
-  torque_limit_Nm: [15, 15, 15]
-gait: {period_s: 1.0, swing_s: 0.25, x_start_m: -0.1, x_end_m: 0.1, z_stance_m: -0.482,
-       height_m: 0.15, y_m: -0.15}
-family: {harmonics: 1}
-eps: 1.0e-3
-limits: {max_torque_Nm: 14, peak_contact_force_N: 18}
-start: {H_kg: 0.2, D_N_s_per_m: 24, K_N_per_m: 8000, alpha_per_s: 5}
-scenarios:
-  - name: ground
-    controller_model: {mass_scale: [0.8, 1.2, 0.8]}
-    environment: {kind: ground, ground: [{stiffness_N_per_m: 9000, height_m: -0.479}]}
-    controller: {rate_Hz: 500, torque_limits: true}
-    integration: {duration_s: 0.4, dt_s: 1.0e-4, initial_position_error_m: [0.002, 0, 0.002]}
-search: {global_evaluations: 20, local_evaluations: 40, refinement_iterations: 4}
-)";
+using testing::kReducedProblem;
 
 design::DesignProblem ReducedProblem() {
   return ReadDesignProblem(YamlNode::LoadString(kReducedProblem, "reduced.yaml"));
@@ -96,27 +73,9 @@ ExportRecord Record(const design::DesignProblem& p, const ImpedanceSchedule& s,
   return MakeExportRecord(p, a, scenarios, "vic test", "test schedule", "reduced.yaml");
 }
 
-struct RunResult {
-  int exit_code = -1;
-  std::string out, err;
-};
+using RunResult = testing::CommandResult;
 
-RunResult Vic(const std::string& args, const TempDir& dir) {
-  const std::string err_path = dir / "stderr.txt";
-  const std::string command = kVic + " " + args + " 2>" + err_path;
-  RunResult r;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    r.out.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = ReadText(err_path);
-  std::filesystem::remove(err_path);
-  return r;
-}
+RunResult Vic(const std::string& args, const TempDir&) { return testing::RunVic(args); }
 
 // ---------------------------------------------------------------------------
 

@@ -2,9 +2,12 @@
 // Helpers shared by the test files: a scratch directory, whole-file text
 // I/O, and seeded random symmetric matrices. Tests only.
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -66,5 +69,40 @@ inline Matrix3d RandomSymmetric(std::mt19937* rng, double scale) {
   }
   return A;
 }
+
+/// What a command printed and its exit code.
+struct CommandResult {
+  int exit_code = -1;  ///< -1 if it did not run or did not exit normally
+  std::string out, err;
+};
+
+/// Runs `command` through the shell and captures stdout, stderr (through a
+/// scratch file) and the exit code.
+inline CommandResult RunCommand(const std::string& command) {
+  static int counter = 0;
+  const std::string err_path = (std::filesystem::temp_directory_path() /
+                                ("vic_test_stderr_" + std::to_string(::getpid()) + "_" +
+                                 std::to_string(counter++)))
+                                   .string();
+  CommandResult r;
+  FILE* pipe = ::popen((command + " 2>" + err_path).c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buffer;
+  size_t n;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.err = ReadText(err_path);
+  std::filesystem::remove(err_path);
+  return r;
+}
+
+#ifdef VIC_BINARY_DIR
+/// Runs the built `vic ARGS` (from `cwd` when given).
+inline CommandResult RunVic(const std::string& args, const std::string& cwd = "") {
+  const std::string command = std::string(VIC_BINARY_DIR) + "/vic " + args;
+  return RunCommand(cwd.empty() ? command : "cd " + cwd + " && " + command);
+}
+#endif
 
 }  // namespace vic::testing

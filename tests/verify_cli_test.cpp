@@ -14,38 +14,16 @@
 #include <sstream>
 #include <string>
 
+#include "test_support.h"
+
 namespace {
 
-const std::string kVic = std::string(VIC_BINARY_DIR) + "/vic";
 const std::string kData = std::string(VIC_SOURCE_DIR) + "/data/";
 
-struct RunResult {
-  int exit_code = -1;
-  std::string out;  // stdout
-  std::string err;  // stderr
-};
+using RunResult = vic::testing::CommandResult;
 
 // Runs `vic verify ARGS`, capturing stdout and stderr (stderr via a file).
-RunResult Verify(const std::string& args) {
-  const std::string err_path =
-      std::filesystem::temp_directory_path() / ("vic_verify_cli_err_" + std::to_string(::getpid()));
-  const std::string command = kVic + " verify " + args + " 2>" + err_path;
-  RunResult r;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    r.out.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream e(err_path);
-  std::ostringstream s;
-  s << e.rdbuf();
-  r.err = s.str();
-  std::filesystem::remove(err_path);
-  return r;
-}
+RunResult Verify(const std::string& args) { return vic::testing::RunVic("verify " + args); }
 
 class VerifyCli : public ::testing::Test {
  protected:
