@@ -97,7 +97,6 @@ void DesignConstraints::Evaluate(const ImpedanceScheduleT<T>& s, T* g) const {
   const int n_groups = static_cast<int>(group_begin_.size()) - 1;
   const int n_cond = static_cast<int>(conditions_.size());
   const int N = design_table_.harmonics;
-  const double w = s.omega_rad_per_s;
   // The worst (largest) g of each constraint so far, by value.
   std::vector<double> worst(size(), -std::numeric_limits<double>::infinity());
   auto keep = [&](int k, const T& value) {
@@ -110,30 +109,9 @@ void DesignConstraints::Evaluate(const ImpedanceScheduleT<T>& s, T* g) const {
   for (int gi = 0; gi < n_groups; ++gi) {
     for (int j = group_begin_[gi]; j < group_begin_[gi + 1]; ++j) {
       // EvaluateScheduleState() with the table's cos and sin (SPEC 7).
-      x.H = s.H.constant;
-      x.D = s.D.constant;
-      x.K = s.K.constant;
-      x.H_dot.setZero();
-      x.H_ddot.setZero();
-      x.D_dot.setZero();
-      x.K_dot.setZero();
+      ResetScheduleState(s, &x);
       for (int k = 0; k < N; ++k) {
-        const double c = design_table_.c[j * N + k], sn = design_table_.s[j * N + k];
-        const double kw = (k + 1) * w;
-        if (k < s.H.harmonics()) {
-          const Mat3<T> h = c * s.H.cos_coeff[k] + sn * s.H.sin_coeff[k];
-          x.H += h;
-          x.H_dot += kw * (c * s.H.sin_coeff[k] - sn * s.H.cos_coeff[k]);
-          x.H_ddot -= (kw * kw) * h;
-        }
-        if (k < s.D.harmonics()) {
-          x.D += c * s.D.cos_coeff[k] + sn * s.D.sin_coeff[k];
-          x.D_dot += kw * (c * s.D.sin_coeff[k] - sn * s.D.cos_coeff[k]);
-        }
-        if (k < s.K.harmonics()) {
-          x.K += c * s.K.cos_coeff[k] + sn * s.K.sin_coeff[k];
-          x.K_dot += kw * (c * s.K.sin_coeff[k] - sn * s.K.cos_coeff[k]);
-        }
+        AddScheduleHarmonic(s, k + 1, design_table_.c[j * N + k], design_table_.s[j * N + k], &x);
       }
       for (int ci = 0; ci < n_cond; ++ci) {
         const ConditionId id = conditions_[ci];

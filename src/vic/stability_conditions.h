@@ -233,10 +233,9 @@ struct ScheduleState {
   Mat3<T> K, K_dot;          ///< N/m, N/(m s)
 };
 
-/// Fills `out` at time t (s) in one pass over the harmonics (one sin/cos
-/// pair, then the angle-sum recurrence). Allocation-free.
+/// Starts a schedule state at the constant terms (no harmonics yet).
 template <typename T>
-void EvaluateScheduleState(const ImpedanceScheduleT<T>& s, double t, ScheduleState<T>* out) {
+void ResetScheduleState(const ImpedanceScheduleT<T>& s, ScheduleState<T>* out) {
   ScheduleState<T>& o = *out;
   o.H = s.H.constant;
   o.D = s.D.constant;
@@ -245,6 +244,42 @@ void EvaluateScheduleState(const ImpedanceScheduleT<T>& s, double t, ScheduleSta
   o.H_ddot.setZero();
   o.D_dot.setZero();
   o.K_dot.setZero();
+}
+
+/// Adds harmonic k (1-based) of every series, given c = cos(k w t) and
+/// sn = sin(k w t), to the values and the derivatives the conditions need.
+template <typename T>
+void AddScheduleHarmonic(const ImpedanceScheduleT<T>& s, int k, double c, double sn,
+                         ScheduleState<T>* out) {
+  ScheduleState<T>& o = *out;
+  const double kw = k * s.omega_rad_per_s;
+  if (k <= s.H.harmonics()) {
+    const Mat3<T>& a = s.H.cos_coeff[k - 1];
+    const Mat3<T>& b = s.H.sin_coeff[k - 1];
+    const Mat3<T> value = c * a + sn * b;
+    o.H += value;
+    o.H_dot += kw * (c * b - sn * a);
+    o.H_ddot -= (kw * kw) * value;
+  }
+  if (k <= s.D.harmonics()) {
+    const Mat3<T>& a = s.D.cos_coeff[k - 1];
+    const Mat3<T>& b = s.D.sin_coeff[k - 1];
+    o.D += c * a + sn * b;
+    o.D_dot += kw * (c * b - sn * a);
+  }
+  if (k <= s.K.harmonics()) {
+    const Mat3<T>& a = s.K.cos_coeff[k - 1];
+    const Mat3<T>& b = s.K.sin_coeff[k - 1];
+    o.K += c * a + sn * b;
+    o.K_dot += kw * (c * b - sn * a);
+  }
+}
+
+/// Fills `out` at time t (s) in one pass over the harmonics (one sin/cos
+/// pair, then the angle-sum recurrence). Allocation-free.
+template <typename T>
+void EvaluateScheduleState(const ImpedanceScheduleT<T>& s, double t, ScheduleState<T>* out) {
+  ResetScheduleState(s, out);
   const int n = std::max(s.H.harmonics(), std::max(s.D.harmonics(), s.K.harmonics()));
   const double w = s.omega_rad_per_s;
   const double c1 = std::cos(w * t), s1 = std::sin(w * t);
@@ -253,27 +288,7 @@ void EvaluateScheduleState(const ImpedanceScheduleT<T>& s, double t, ScheduleSta
     const double c = ck * c1 - sk * s1, sn = sk * c1 + ck * s1;
     ck = c;
     sk = sn;
-    const double kw = k * w;
-    if (k <= s.H.harmonics()) {
-      const Mat3<T>& a = s.H.cos_coeff[k - 1];
-      const Mat3<T>& b = s.H.sin_coeff[k - 1];
-      const Mat3<T> value = ck * a + sk * b;
-      o.H += value;
-      o.H_dot += kw * (ck * b - sk * a);
-      o.H_ddot -= (kw * kw) * value;
-    }
-    if (k <= s.D.harmonics()) {
-      const Mat3<T>& a = s.D.cos_coeff[k - 1];
-      const Mat3<T>& b = s.D.sin_coeff[k - 1];
-      o.D += ck * a + sk * b;
-      o.D_dot += kw * (ck * b - sk * a);
-    }
-    if (k <= s.K.harmonics()) {
-      const Mat3<T>& a = s.K.cos_coeff[k - 1];
-      const Mat3<T>& b = s.K.sin_coeff[k - 1];
-      o.K += ck * a + sk * b;
-      o.K_dot += kw * (ck * b - sk * a);
-    }
+    AddScheduleHarmonic(s, k, ck, sk, out);
   }
 }
 
