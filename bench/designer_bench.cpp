@@ -84,15 +84,19 @@ void BM_DefaultJacobian(benchmark::State& state) {
 }
 BENCHMARK(BM_DefaultJacobian)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The search's unit of work: J and its exact gradient dJ/dx (forward-mode
-// Jets, kJacobianLanes variables a pass, no Jacobian formed) for the
-// default family, on 1 and 2 threads. Compare with BM_DefaultObjective (one
-// plain evaluation) for the gradient's cost in evaluations. A reverse-mode
-// gradient (adjoint) is not implemented, so not measured.
+// The search's unit of work: J and its exact gradient dJ/dx for the default
+// family (82 variables), no Jacobian formed, by each method: forward-mode
+// Jets (kJacobianLanes variables a pass: 21 passes per scenario) and the
+// adjoint of the control loop (6 passes per scenario, then the backward
+// sweep), on 1 and 2 threads. Compare with BM_DefaultObjective (one plain
+// evaluation) for a gradient's cost in evaluations.
 void BM_DefaultObjectiveGradient(benchmark::State& state) {
   const DesignProblem& p = Problem();
   vic::design::ThreadPool pool(static_cast<int>(state.range(0)));
-  const vic::design::TrackingObjective objective(p, p.search.design_dt_s, &pool);
+  vic::design::TrackingObjective objective(p, p.search.design_dt_s, &pool);
+  const bool adjoint = state.range(1) != 0;
+  objective.set_gradient_mode(adjoint ? vic::design::TrackingObjective::GradientMode::kAdjoint
+                                      : vic::design::TrackingObjective::GradientMode::kForward);
   const vic::design::ScheduleFamily family(p.family, p.bounds, p.omega_rad_per_s());
   std::vector<double> x;
   family.Encode(Start(p), &x, nullptr);
@@ -102,12 +106,12 @@ void BM_DefaultObjectiveGradient(benchmark::State& state) {
     benchmark::DoNotOptimize(
         objective.Gradient(family, x.data(), &J, grad.data(), nullptr, nullptr));
   }
-  state.SetLabel(std::to_string(family.size()) + " variables, threads " +
+  state.SetLabel(std::string(adjoint ? "adjoint" : "forward") + ", " +
+                 std::to_string(family.size()) + " variables, threads " +
                  std::to_string(state.range(0)));
 }
 BENCHMARK(BM_DefaultObjectiveGradient)
-    ->Arg(1)
-    ->Arg(2)
+    ->ArgsProduct({{1, 2}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -6,6 +6,7 @@ add_library(vic_designer
   design_constraints.cc
   thread_pool.cc
   objective.cc
+  objective_gradient.cc
   nlopt_adapter.cc
   search_state.cc
   search_stages.cc

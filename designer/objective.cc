@@ -8,18 +8,11 @@
 #include <sstream>
 #include <type_traits>
 
+#include "objective_run.h"
 #include "vic/numerics.h"
 #include "vic/sim/closed_loop.h"
 
 namespace vic::design {
-namespace {
-
-// A sample time closer than this to a step start (relative to dt) is that
-// step start: the simulator's clock accumulates round-off over many steps.
-constexpr double kSampleTimeTolerance = 1e-6;
-
-}  // namespace
-
 double Evaluation::objective_m() const { return std::sqrt(objective_m2); }
 
 TrackingObjective::TrackingObjective(const DesignProblem& problem, double dt_s, ThreadPool* pool)
@@ -42,105 +35,6 @@ TrackingObjective::TrackingObjective(const DesignProblem& problem, double dt_s, 
     residual_offset_.push_back(residual_count_);
     residual_count_ += per_sample_ * std::max(1, n);
   }
-}
-
-template <typename T, typename Record>
-ScenarioRun TrackingObjective::RunScenario(int index, const ImpedanceScheduleT<T>& s,
-                                           const ImpedanceScheduleT<T>* stance, Record&& record,
-                                           Trace* trace, Maxima<T>* maxima) const {
-  const sim::Scenario& sc = scenarios_[index];
-  const double interval = sample_interval_s_[index];
-  const int N = sample_count_[index];
-  const double tol = kSampleTimeTolerance * sc.integration.dt_s;
-  const double w_f = problem_.weights.force_error_m2_per_N2;
-  const double w_tau = problem_.weights.effort_m2_per_N2m2;
-  const double w_c = problem_.weights.contact_force_m2_per_N2;
-  const double stance_weight = problem_.weights.stance_weight;
-  const bool ground = sc.environment.kind == sim::EnvironmentKind::kGround;
-  ScenarioRun run;
-  double sum_f2 = 0.0, sum_total = 0.0;
-  int k = 0;
-  auto sink = [&](double t, const sim::State<T>&, const sim::StageOutputs<T>& o, double) {
-    double f_norm2 = 0.0;
-    for (int i = 0; i < 3; ++i) {
-      f_norm2 += ScalarValue(o.force[i]) * ScalarValue(o.force[i]);
-      const double tau = std::abs(ScalarValue(o.tau[i]));
-      if (tau > run.max_torque_Nm[i]) {
-        run.max_torque_Nm[i] = tau;
-        if (maxima) maxima->value[1 + i] = ScalarValue(o.tau[i]) < 0.0 ? T(-o.tau[i]) : T(o.tau[i]);
-      }
-    }
-    const double f_norm = std::sqrt(f_norm2);
-    if (f_norm > run.peak_contact_force_N) {
-      run.peak_contact_force_N = f_norm;
-      // |f| > 0 here, so its derivative is finite.
-      using std::sqrt;
-      if (maxima) maxima->value[0] = sqrt(o.force.squaredNorm());
-    }
-    while (k < N && t >= k * interval - tol) {
-      // SPEC 10: the error that counts as tracking (objective.h).
-      const bool swing = o.desired.swing;
-      Vec3<T> e = o.plant.terms.foot_H - o.desired.position_H.template cast<T>();
-      double e2_all = 0.0;
-      for (int i = 0; i < 3; ++i) e2_all += ScalarValue(e[i]) * ScalarValue(e[i]);
-      if (!swing) {
-        e[2] = T(0.0);
-      } else if (ground) {
-        const double z_g = sim::GroundUnderFoot(sc, k * interval).height_m;
-        if (o.desired.position_H[2] < z_g) {
-          // The desired path runs into the ground: only rising above the
-          // ground counts.
-          const T above = o.plant.terms.foot_H[2] - T(z_g);
-          e[2] = ScalarValue(above) > 0.0 ? above : T(0.0);
-        }
-      }
-      const Vec3<T> fe = o.force - o.force_hat;
-      const double w_p = swing ? 1.0 : stance_weight;
-      record(k, w_p, e, fe, o.force, o.tau);
-      if constexpr (std::is_same_v<T, double>) {
-        if (trace) {
-          trace->push_back({k * interval, o.desired.position_H, o.plant.terms.foot_H, o.force,
-                            o.force_hat, o.tau, o.desired.swing});
-        }
-      }
-      double e2 = 0.0, f2 = 0.0, tau2 = 0.0;
-      for (int i = 0; i < 3; ++i) {
-        e2 += ScalarValue(e[i]) * ScalarValue(e[i]);
-        f2 += ScalarValue(fe[i]) * ScalarValue(fe[i]);
-        tau2 += ScalarValue(o.tau[i]) * ScalarValue(o.tau[i]);
-      }
-      if (swing) {
-        run.swing_sum_square_m2 += e2;
-        ++run.swing_samples;
-      } else {
-        run.stance_sum_square_m2 += e2;
-        ++run.stance_samples;
-      }
-      sum_f2 += f2;
-      sum_total += w_p * (e2 + w_f * f2 + w_c * f_norm2 + w_tau * tau2);
-      run.max_error_m = std::max(run.max_error_m, std::sqrt(e2_all));
-      ++k;
-    }
-  };
-  const sim::RunFailure failure = sim::RunClosedLoop<T>(sc, s, sink, stance);
-  run.samples = k;
-  run.ok = !failure.failed && k == N;
-  if (failure.failed) {
-    run.failure = failure.message;
-  } else if (k != N) {
-    run.failure =
-        "the run ended after " + std::to_string(k) + " of " + std::to_string(N) + " samples";
-  }
-  if (k > 0) {
-    run.mean_square = sum_total / N;
-    run.rms_error_m = std::sqrt((run.swing_sum_square_m2 + run.stance_sum_square_m2) / k);
-    run.rms_force_error_N = std::sqrt(sum_f2 / k);
-  }
-  if (run.swing_samples > 0)
-    run.swing_rms_error_m = std::sqrt(run.swing_sum_square_m2 / run.swing_samples);
-  if (run.stance_samples > 0)
-    run.stance_tangential_rms_error_m = std::sqrt(run.stance_sum_square_m2 / run.stance_samples);
-  return run;
 }
 
 double TrackingObjective::LimitViolation(const Evaluation& e) const {
@@ -212,80 +106,6 @@ Evaluation TrackingObjective::Evaluate(const ImpedanceSchedule& s, std::vector<T
   });
   simulations_ += S;
   return Combine(std::move(runs));
-}
-
-template <typename V, typename Put>
-void TrackingObjective::WriteResiduals(int i, int k, double w_p, const V& e, const V& fe,
-                                       const V& f, const V& tau, Put&& put) const {
-  const ObjectiveWeights& wt = problem_.weights;
-  const double w = std::sqrt(w_p * problem_.scenarios[i].weight / sample_count_[i]);
-  int row = residual_offset_[i] + k * per_sample_;
-  for (int q = 0; q < 3; ++q) put(row++, w * e[q]);
-  if (wt.force_error_m2_per_N2 > 0.0) {
-    const double s = w * std::sqrt(wt.force_error_m2_per_N2);
-    for (int q = 0; q < 3; ++q) put(row++, s * fe[q]);
-  }
-  if (wt.contact_force_m2_per_N2 > 0.0) {
-    const double s = w * std::sqrt(wt.contact_force_m2_per_N2);
-    for (int q = 0; q < 3; ++q) put(row++, s * f[q]);
-  }
-  if (wt.effort_m2_per_N2m2 > 0.0) {
-    const double s = w * std::sqrt(wt.effort_m2_per_N2m2);
-    for (int q = 0; q < 3; ++q) put(row++, s * tau[q]);
-  }
-}
-
-bool TrackingObjective::Gradient(const ScheduleFamily& family, const double* x, double* J_m2,
-                                 double* gradient, Evaluation* evaluation,
-                                 std::vector<double>* limit_gradient) const {
-  using Jet = ceres::Jet<double, kJacobianLanes>;
-  const int S = static_cast<int>(scenarios_.size());
-  const int n = family.size();
-  const int chunks = (n + kJacobianLanes - 1) / kJacobianLanes;
-  std::vector<Jet> sums(static_cast<std::size_t>(S) * chunks, Jet(0.0));
-  std::vector<ScenarioRun> runs(S);
-  if (limit_gradient) limit_gradient->assign(static_cast<std::size_t>(4 * S) * n, 0.0);
-  pool_->ParallelFor(S * chunks, [&](int task) {
-    const int i = task / chunks, c = task % chunks;
-    std::vector<Jet> xj(n);
-    SeedJetChunk<kJacobianLanes>(x, n, c, xj.data());
-    const ImpedanceScheduleT<Jet> s = family.Decode<Jet>(xj.data());
-    ImpedanceScheduleT<Jet> stance;
-    if (family.switched()) stance = family.DecodeStance<Jet>(xj.data());
-    Maxima<Jet> maxima;
-    Jet sum(0.0);
-    ScenarioRun run = RunScenario<Jet>(
-        i, s, family.switched() ? &stance : nullptr,
-        [&](int k, double w_p, const Vec3<Jet>& e, const Vec3<Jet>& fe, const Vec3<Jet>& f,
-            const Vec3<Jet>& tau) {
-          WriteResiduals(i, k, w_p, e, fe, f, tau, [&](int, const Jet& v) { sum += v * v; });
-        },
-        nullptr, &maxima);
-    sums[task] = sum;
-    if (limit_gradient) {
-      for (int q = 0; q < 4; ++q) {
-        for (int l = 0; l < kJacobianLanes && c * kJacobianLanes + l < n; ++l) {
-          (*limit_gradient)[static_cast<std::size_t>(4 * i + q) * n + c * kJacobianLanes + l] =
-              maxima.value[q].v[l];
-        }
-      }
-    }
-    if (c == 0) runs[i] = std::move(run);
-  });
-  simulations_ += static_cast<long>(S) * chunks;
-  std::fill(gradient, gradient + n, 0.0);
-  for (int i = 0; i < S; ++i) {
-    for (int c = 0; c < chunks; ++c) {
-      const Jet& sum = sums[static_cast<std::size_t>(i) * chunks + c];
-      for (int l = 0; l < kJacobianLanes && c * kJacobianLanes + l < n; ++l)
-        gradient[c * kJacobianLanes + l] += sum.v[l];
-    }
-  }
-  Evaluation e = Combine(std::move(runs));
-  const bool ok = e.ok;
-  *J_m2 = e.objective_m2;
-  if (evaluation) *evaluation = std::move(e);
-  return ok;
 }
 
 bool TrackingObjective::Residuals(const ScheduleFamily& family, const double* x, double* residuals,

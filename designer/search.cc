@@ -90,7 +90,8 @@ SearchResult RunSearch(const SearchInput& in, const ProgressCallback& progress) 
   for (std::size_t k = 0; k < repaired.size(); ++k) {
     if (state.OutOfTime() || in.gradient_evaluations <= 0) break;
     state.BeginStage("gradient from start " + std::to_string(k + 1),
-                     "NLopt LD_SLSQP, exact gradients (forward-mode AD, eigenvalue sensitivity)");
+                     "NLopt LD_SLSQP, exact gradients (" +
+                         in.objective->DescribeGradient(*in.family) + ", eigenvalue sensitivity)");
     const std::string stop = GradientStage(&state, repaired[k], in.gradient_evaluations);
     result.stages.push_back(state.EndStage(stop));
   }

@@ -32,6 +32,7 @@ vic_add_test(verify_test vic_core)
 vic_add_test(simulator_test vic_sim Ceres::ceres)
 # designer/
 vic_add_test(designer_test vic_designer vic_io Ceres::ceres)
+vic_add_test(objective_gradient_test vic_designer vic_io)
 vic_add_test(design_plots_test vic_io vic_designer vic_core)
 vic_add_test(design_export_test vic_cli_records vic_io vic_designer nlohmann_json::nlohmann_json)
 add_dependencies(design_export_test vic)

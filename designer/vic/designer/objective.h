@@ -26,7 +26,9 @@
 // Jacobian dr/dx is computed by forward-mode automatic differentiation
 // through the templated simulator (sim::RunClosedLoop on ceres::Jet), in
 // chunks of kJacobianLanes decision variables, each (scenario, chunk) one
-// parallel task. Results do not depend on the thread count.
+// parallel task. The gradient of J alone (Gradient()) is cheaper by the
+// adjoint of the control loop where the controller runs at a fixed rate
+// (objective_gradient.cc). Results do not depend on the thread count.
 
 #include <array>
 #include <string>
@@ -38,6 +40,10 @@
 #include "vic/designer/thread_pool.h"
 #include "vic/schedule.h"
 #include "vic/sim/scenario.h"
+
+namespace vic::sim {
+struct NoTickHook;  // closed_loop.h
+}  // namespace vic::sim
 
 namespace vic::design {
 
@@ -131,13 +137,28 @@ class TrackingObjective {
                  Evaluation* evaluation, std::vector<double>* limit_gradient = nullptr) const;
 
   /// J(x) for decision vector x of `family` and its exact gradient dJ/dx
-  /// (family.size() entries) by forward-mode automatic differentiation,
-  /// without forming the Jacobian: each (scenario, chunk of
-  /// kJacobianLanes variables) is one simulation on Jets, run in parallel
-  /// and summed in a fixed order. `evaluation` and `limit_gradient` (may be
-  /// null) as in Residuals(). Returns false if a run did not complete.
+  /// (family.size() entries), without forming the Jacobian. Each scenario
+  /// is differentiated by whichever of two exact methods costs fewer Jet
+  /// passes (gradient_mode() can force one): forward mode, one simulation
+  /// on Jets per chunk of kJacobianLanes decision variables; or, for a
+  /// fixed-rate controller, the adjoint (a discrete adjoint of the control
+  /// loop: one pass per chunk of its 12 state and 9 or 18 gain lanes,
+  /// whatever the number of variables, then a backward sweep). Passes run
+  /// in parallel and are summed in a fixed order. `evaluation` and
+  /// `limit_gradient` (may be null) as in Residuals(). Returns false if a
+  /// run did not complete.
   bool Gradient(const ScheduleFamily& family, const double* x, double* J_m2, double* gradient,
                 Evaluation* evaluation, std::vector<double>* limit_gradient = nullptr) const;
+
+  /// The method Gradient() takes for `family`, for reports: "adjoint of
+  /// the control loop", "forward-mode AD", or both when scenarios differ.
+  std::string DescribeGradient(const ScheduleFamily& family) const;
+
+  /// How Gradient() differentiates: the cheaper method per scenario
+  /// (default), or one of them wherever it applies (tests, benchmarks).
+  enum class GradientMode { kCheapest, kForward, kAdjoint };
+  void set_gradient_mode(GradientMode mode) { gradient_mode_ = mode; }
+  GradientMode gradient_mode() const { return gradient_mode_; }
 
   /// value / limit - 1 for each limit of each run that exceeds it, as text:
   /// "scenario 'ground': peak contact force 41.2 N > limit 35 N".
@@ -150,15 +171,39 @@ class TrackingObjective {
   const std::vector<sim::Scenario>& scenarios() const { return scenarios_; }
 
  private:
-  /// The Jets of a run's maxima (peak |f|, max |tau_i|), where they occur.
+  /// The Jets of a run's maxima (peak |f|, max |tau_i|), where they occur:
+  /// at[q] is the value of `interval` (set by the caller: the adjoint's
+  /// control interval) when maximum q was last raised.
   template <typename T>
   struct Maxima {
     T value[4] = {T(0.0), T(0.0), T(0.0), T(0.0)};
+    long interval = 0;
+    long at[4] = {0, 0, 0, 0};
   };
-  template <typename T, typename Record>
+  /// One scenario's run (objective_run.h). `tick_hook` as in
+  /// sim::RunClosedLoop().
+  template <typename T, typename Record, typename TickHook = sim::NoTickHook>
   ScenarioRun RunScenario(int index, const ImpedanceScheduleT<T>& s,
                           const ImpedanceScheduleT<T>* stance, Record&& record,
-                          Trace* trace = nullptr, Maxima<T>* maxima = nullptr) const;
+                          Trace* trace = nullptr, Maxima<T>* maxima = nullptr,
+                          TickHook&& tick_hook = TickHook{}) const;
+  /// The adjoint of a fixed-rate scenario (objective_gradient.cc): the
+  /// schedule enters its run only through the gains of each control tick,
+  /// so one forward pass on Jets seeded at every tick with the state and
+  /// the gains there, and a backward pass, give the whole gradient.
+  struct AdjointPass;
+  /// The number of such passes for scenario i (one per kJacobianLanes of
+  /// its 12 state and the family's gain lanes), or 0 when forward chunks of
+  /// the decision variables are cheaper (or the controller is continuous).
+  int AdjointPasses(int i, const ScheduleFamily& family) const;
+  void RunAdjointPass(int i, const ScheduleFamily& family, const double* x, int chunk,
+                      AdjointPass* out) const;
+  /// The backward pass over scenario i's passes: adds dJ_i/dx to
+  /// `gradient` and the maxima's derivatives to `limit_rows` (4 rows of
+  /// family.size(), or null).
+  void FinishAdjoint(int i, const ScheduleFamily& family, const double* x,
+                     const AdjointPass* passes, int count, double* gradient,
+                     double* limit_rows) const;
   double LimitViolation(const Evaluation& e) const;
   /// Writes the residuals of sample k of scenario i through put(row, value).
   template <typename V, typename Put>
@@ -175,6 +220,7 @@ class TrackingObjective {
   int per_sample_ = 3;
   int residual_count_ = 0;
   mutable long simulations_ = 0;
+  GradientMode gradient_mode_ = GradientMode::kCheapest;
 };
 
 }  // namespace vic::design

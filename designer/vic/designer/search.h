@@ -8,8 +8,9 @@
 //    a start that fails the cheap constraints (conditions, Assumption 3) is
 //    first repaired by the feasibility stage (no simulation).
 //  - from each start: NLopt LD_SLSQP with exact gradients: of the objective
-//    by forward-mode automatic differentiation through the templated
-//    simulator (TrackingObjective::Gradient), of the condition margins by
+//    through the templated simulator (TrackingObjective::Gradient: the
+//    adjoint of the control loop, or forward-mode automatic differentiation
+//    for small families and continuous control), of the condition margins by
 //    eigenvalue sensitivity d lambda = v^T dS v through a soft minimum over
 //    each run of samples (design_constraints.h), of the scenario limits by
 //    differentiating each run's maximum where it occurs.

@@ -21,9 +21,10 @@ std::string FeasibilityStage(SearchState* state, std::vector<double>* x);
 /// NLopt LD_SLSQP on J(x) / J(start) subject to the cheap constraints (exact
 /// Jacobian: Jets through the conditions, d lambda = v^T dS v) and the
 /// scenario limits (the derivative of each run's maximum, at the step where
-/// it occurs), with the exact gradient of J by forward-mode automatic
-/// differentiation through the simulator. At most `max_evaluations`
-/// gradient evaluations (each a simulation of every scenario on Jets).
+/// it occurs), with the exact gradient of J through the simulator
+/// (TrackingObjective::Gradient: the adjoint of the control loop or
+/// forward-mode Jets, whichever is cheaper). At most `max_evaluations`
+/// gradient evaluations (each a few simulations of every scenario on Jets).
 std::string GradientStage(SearchState* state, const std::vector<double>& x0, int max_evaluations);
 
 /// NLopt LN_COBYLA from x0 with the same constraints, every point simulated

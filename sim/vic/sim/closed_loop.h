@@ -94,6 +94,16 @@ class ClosedLoop {
   bool continuous() const { return continuous_; }
   const CycloidGait& gait() const { return gait_; }
 
+  /// The torque a fixed-rate controller holds (N m), which the observer's
+  /// next update also uses. The designer's adjoint reseeds it at a tick.
+  const Vec3<T>& held_torque() const { return held_tau_; }
+  void set_held_torque(const Vec3<T>& tau) { held_tau_ = tau; }
+
+  /// When not null, the next control updates use these gains instead of the
+  /// schedule's at the tick (the designer's adjoint differentiates with
+  /// respect to the gains of each tick). Must outlive its use.
+  void OverrideTickGains(const ImpedanceGains<T>* gains) { tick_gains_ = gains; }
+
   /// The gains at time t in the gait phase `swing` (which selects the
   /// stance schedule, if any).
   ImpedanceGains<T> GainsAt(double t, bool swing) const {
@@ -298,8 +308,8 @@ class ClosedLoop {
         break;
     }
     const GaitSample desired = gait_.Evaluate(t);
-    held_tau_ = Saturate(
-        ImpedanceControlTorque(model, desired, GainsAt(t, desired.swing), held_force_hat_));
+    held_tau_ = Saturate(ImpedanceControlTorque(
+        model, desired, tick_gains_ ? *tick_gains_ : GainsAt(t, desired.swing), held_force_hat_));
   }
 
   /// True when two times fall in the same gait phase of the same cycle, so
@@ -330,6 +340,13 @@ class ClosedLoop {
   std::mt19937_64 rng_;
   Vec3<T> held_tau_, held_force_hat_;
   Vector3d noise_theta_, noise_thetad_;
+  const ImpedanceGains<T>* tick_gains_ = nullptr;
+};
+
+/// The default tick hook of RunClosedLoop(): nothing.
+struct NoTickHook {
+  template <typename... Args>
+  void operator()(Args&&...) const {}
 };
 
 /// Why a run stopped early.
@@ -365,9 +382,13 @@ State<T> InitialState(const Scenario& s) {
 /// at the start of every step (h = the step about to be taken) and once at
 /// the end (h = 0). Returns the failure, if any (divergence is not an
 /// exception: the run just stops there). `stance_schedule`: see ClosedLoop.
-template <typename T, typename Sink>
+/// A fixed-rate controller calls `tick_hook(tick, t, &x, &loop)` at every
+/// control tick before the update, with the state it is about to measure:
+/// the designer's adjoint reads and reseeds the state's derivatives there.
+template <typename T, typename Sink, typename TickHook = NoTickHook>
 RunFailure RunClosedLoop(const Scenario& s, const ImpedanceScheduleT<T>& schedule, Sink&& sink,
-                         const ImpedanceScheduleT<T>* stance_schedule = nullptr) {
+                         const ImpedanceScheduleT<T>* stance_schedule = nullptr,
+                         TickHook&& tick_hook = TickHook{}) {
   ClosedLoop<T> loop(s, schedule, stance_schedule);
   const CycloidGait& gait = loop.gait();
   State<T> x = InitialState<T>(s);
@@ -403,6 +424,7 @@ RunFailure RunClosedLoop(const Scenario& s, const ImpedanceScheduleT<T>& schedul
       // must not move a tick that falls on a gait phase switch (touch-down
       // at 0.25 s = tick 125 at 500 Hz) to the other phase's law.
       t = next_tick;
+      tick_hook(tick, t, &x, &loop);
       DynamicsTerms<T> plant;
       EvaluateDynamics(s.plant, x.theta, x.thetad, &plant);
       loop.ControlUpdate(t, Tc, x, loop.ContactForce(t + 0.5 * dt, plant), &x.z, tick == 0);
