@@ -90,6 +90,23 @@ DesignConstraints::DesignConstraints(const DesignProblem& problem, const Schedul
                                      const TrajectoryProfile& profile, int samples,
                                      const ExtraMargins& extra, int groups)
     : family_(family), profile_(profile), eps_(problem.eps), extra_(extra), samples_(samples) {
+  std::string why;
+  VIC_THROW_UNLESS(problem.IsValid(&why), why);
+  VIC_THROW_UNLESS(family.omega_rad_per_s() == problem.omega_rad_per_s(),
+                   "the family's omega (" << family.omega_rad_per_s()
+                                          << " rad/s) is not the problem's gait's ("
+                                          << problem.omega_rad_per_s() << " rad/s)");
+  VIC_THROW_UNLESS(profile.gait_period_s == problem.gait.period_s && profile.samples() > 0 &&
+                       profile.me_max_kg.size() == profile.me_min_kg.size() &&
+                       profile.me_rate.size() == profile.me_min_kg.size() &&
+                       std::abs(profile.step_s * profile.samples() - profile.gait_period_s) <=
+                           1e-9 * profile.gait_period_s,
+                   "the profile (" << profile.samples() << " samples of " << profile.step_s
+                                   << " s over a gait period of " << profile.gait_period_s
+                                   << " s) is not one of the problem's gait (period "
+                                   << problem.gait.period_s << " s)");
+  VIC_THROW_UNLESS(samples >= 1 && groups >= 1,
+                   "samples = " << samples << ", groups = " << groups << ", expected >= 1");
   auto scale_of = [&](ConditionId id) { return ConditionScale(problem, id); };
   const double period = 2.0 * M_PI / family.omega_rad_per_s();
   for (int j = 0; j < samples; ++j) times_.push_back(period * j / samples);

@@ -81,19 +81,17 @@ bool SearchOptions::IsValid(std::string* error) const {
   return true;
 }
 
-double DesignProblem::omega_rad_per_s() const { return 2.0 * M_PI / gait.period_s; }
-
-bool DesignProblem::IsValid(std::string* error) const {
+bool IsValidFamily(const ScheduleFamilyOptions& family, const DesignBounds& bounds,
+                   std::string* error) {
   auto fail = [&](const std::string& m) {
     if (error) *error = m;
     return false;
   };
-  std::string why;
-  if (!leg.IsValid(&why)) return fail("leg: " + why);
-  if (!gait.IsValid(&why)) return fail("gait: " + why);
   if (family.harmonics < 0 || family.harmonics > 8)
     return fail("family.harmonics = " + std::to_string(family.harmonics) +
                 ", expected 0 (constant) to 8");
+  if (family.structure != MatrixStructure::kDiagonal && family.structure != MatrixStructure::kFull)
+    return fail("family.structure: expected diagonal or full");
   if (!CheckRange(bounds.H_kg, "H_kg", "kg", error)) return false;
   if (!CheckRange(bounds.D_N_s_per_m, "D_N_s_per_m", "N s/m", error)) return false;
   if (!CheckRange(bounds.K_N_per_m, "K_N_per_m", "N/m", error)) return false;
@@ -104,6 +102,20 @@ bool DesignProblem::IsValid(std::string* error) const {
   if (!(bounds.max_relative_coupling >= 0.0 && bounds.max_relative_coupling < 1.0))
     return fail("bounds.max_relative_coupling = " + Num(bounds.max_relative_coupling) +
                 ", expected 0 <= value < 1");
+  return true;
+}
+
+double DesignProblem::omega_rad_per_s() const { return 2.0 * M_PI / gait.period_s; }
+
+bool DesignProblem::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& m) {
+    if (error) *error = m;
+    return false;
+  };
+  std::string why;
+  if (!leg.IsValid(&why)) return fail("leg: " + why);
+  if (!gait.IsValid(&why)) return fail("gait: " + why);
+  if (!IsValidFamily(family, bounds, error)) return false;
   if (!(std::isfinite(eps) && eps >= 0.0)) return fail("eps = " + Num(eps) + ", expected >= 0");
   if (conditions != ConditionSet::kRederived)
     return fail(

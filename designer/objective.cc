@@ -8,6 +8,7 @@
 #include <sstream>
 #include <type_traits>
 
+#include "vic/check.h"
 #include "vic/numerics.h"
 #include "vic/sim/closed_loop.h"
 
@@ -24,6 +25,11 @@ double Evaluation::objective_m() const { return std::sqrt(objective_m2); }
 
 TrackingObjective::TrackingObjective(const DesignProblem& problem, double dt_s, ThreadPool* pool)
     : problem_(problem), pool_(pool) {
+  std::string why;
+  VIC_THROW_UNLESS(problem.IsValid(&why), why);
+  VIC_THROW_UNLESS(std::isfinite(dt_s) && dt_s >= 0.0,
+                   "dt_s = " << dt_s << ", expected >= 0 s (0 = each scenario's own)");
+  VIC_THROW_UNLESS(pool != nullptr, "no thread pool");
   per_sample_ = 3 + (problem.weights.force_error_m2_per_N2 > 0.0 ? 3 : 0) +
                 (problem.weights.contact_force_m2_per_N2 > 0.0 ? 3 : 0) +
                 (problem.weights.effort_m2_per_N2m2 > 0.0 ? 3 : 0);

@@ -1,6 +1,9 @@
 #include "vic/designer/schedule_family.h"
 
+#include <cmath>
 #include <sstream>
+
+#include "vic/check.h"
 
 namespace vic::design {
 namespace {
@@ -20,6 +23,10 @@ std::string Num(double v) {
 ScheduleFamily::ScheduleFamily(const ScheduleFamilyOptions& options, const DesignBounds& bounds,
                                double omega_rad_per_s)
     : options_(options), bounds_(bounds), omega_(omega_rad_per_s) {
+  std::string why;
+  VIC_THROW_UNLESS(IsValidFamily(options, bounds, &why), why);
+  VIC_THROW_UNLESS(std::isfinite(omega_rad_per_s) && omega_rad_per_s > 0.0,
+                   "omega_rad_per_s = " << omega_rad_per_s << ", expected finite and > 0");
   range_[0] = bounds.H_kg;
   range_[1] = bounds.D_N_s_per_m;
   range_[2] = bounds.K_N_per_m;

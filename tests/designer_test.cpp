@@ -607,6 +607,111 @@ TEST(ExtraMargins, EveryConstrainedConditionHasItsOwnEntry) {
 }
 
 // ---------------------------------------------------------------------------
+// The constructors' written preconditions are enforced (check.h's throwing
+// tier: a caller can pass these values), each message naming what is wrong.
+
+template <typename F>
+void ExpectInvalidArgument(F&& f, const std::string& needle) {
+  try {
+    f();
+    ADD_FAILURE() << "no exception; expected one naming '" << needle << "'";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
+TEST(Preconditions, ScheduleFamilyRejectsInvalidOptionsBoundsOrFrequency) {
+  const DesignBounds good;
+  EXPECT_NO_THROW(ScheduleFamily({8, MatrixStructure::kFull}, good, 2 * M_PI));
+  ExpectInvalidArgument(
+      [&] {
+        ScheduleFamily({9, MatrixStructure::kDiagonal}, good, 2 * M_PI);
+      },
+      "family.harmonics = 9");
+  ExpectInvalidArgument(
+      [&] {
+        ScheduleFamily({-1, MatrixStructure::kDiagonal}, good, 2 * M_PI);
+      },
+      "family.harmonics = -1");
+  DesignBounds b = good;
+  b.K_N_per_m = {100.0, 10.0};
+  ExpectInvalidArgument(
+      [&] {
+        ScheduleFamily({1, MatrixStructure::kDiagonal}, b, 2 * M_PI);
+      },
+      "bounds.K_N_per_m");
+  b = good;
+  b.H_kg.lower = 0.0;
+  ExpectInvalidArgument(
+      [&] {
+        ScheduleFamily({1, MatrixStructure::kDiagonal}, b, 2 * M_PI);
+      },
+      "bounds.H_kg");
+  b = good;
+  b.max_relative_harmonic = 1.0;
+  ExpectInvalidArgument(
+      [&] {
+        ScheduleFamily({1, MatrixStructure::kDiagonal}, b, 2 * M_PI);
+      },
+      "bounds.max_relative_harmonic");
+  for (double omega : {0.0, -1.0, std::nan(""), HUGE_VAL}) {
+    ExpectInvalidArgument(
+        [&] {
+          ScheduleFamily({1, MatrixStructure::kDiagonal}, good, omega);
+        },
+        "omega_rad_per_s");
+  }
+}
+
+TEST(Preconditions, DesignConstraintsRejectAnInvalidProblemOrAProfileOfAnotherGait) {
+  const DesignProblem p = ReducedProblem();
+  const TrajectoryProfile profile = Profile(p);
+  const ScheduleFamily f(p.family, p.bounds, p.omega_rad_per_s());
+  EXPECT_NO_THROW(DesignConstraints(p, f, profile, 16, ExtraMargins{}));
+  DesignProblem bad = p;
+  bad.eps = -1.0;
+  ExpectInvalidArgument([&] { DesignConstraints(bad, f, profile, 16, ExtraMargins{}); }, "eps");
+  bad = p;
+  bad.scenarios.clear();
+  ExpectInvalidArgument([&] { DesignConstraints(bad, f, profile, 16, ExtraMargins{}); },
+                        "scenarios");
+  // A profile of a gait twice as long: its samples are not the problem's times.
+  DesignProblem longer = p;
+  longer.gait.period_s *= 2.0;
+  const TrajectoryProfile other = Profile(longer);
+  ExpectInvalidArgument([&] { DesignConstraints(p, f, other, 16, ExtraMargins{}); },
+                        "is not one of the problem's gait");
+  // A profile that lost its samples.
+  TrajectoryProfile empty = profile;
+  empty.me_min_kg.clear();
+  empty.me_max_kg.clear();
+  empty.me_rate.clear();
+  ExpectInvalidArgument([&] { DesignConstraints(p, f, empty, 16, ExtraMargins{}); },
+                        "is not one of the problem's gait");
+  // A family of another frequency.
+  const ScheduleFamily g(p.family, p.bounds, 2.0 * p.omega_rad_per_s());
+  ExpectInvalidArgument([&] { DesignConstraints(p, g, profile, 16, ExtraMargins{}); },
+                        "the family's omega");
+  ExpectInvalidArgument([&] { DesignConstraints(p, f, profile, 0, ExtraMargins{}); },
+                        "samples = 0");
+  ExpectInvalidArgument([&] { DesignConstraints(p, f, profile, 16, ExtraMargins{}, 0); },
+                        "groups = 0");
+}
+
+TEST(Preconditions, TrackingObjectiveRejectsAnInvalidProblemStepOrPool) {
+  const DesignProblem p = ReducedProblem();
+  ThreadPool pool(1);
+  EXPECT_NO_THROW(TrackingObjective(p, 1e-3, &pool));
+  DesignProblem bad = p;
+  bad.scenarios[0].weight = -1.0;
+  ExpectInvalidArgument([&] { TrackingObjective(bad, 1e-3, &pool); }, "scenarios[0].weight");
+  for (double dt : {-1e-3, std::nan(""), HUGE_VAL}) {
+    ExpectInvalidArgument([&] { TrackingObjective(p, dt, &pool); }, "dt_s");
+  }
+  ExpectInvalidArgument([&] { TrackingObjective(p, 1e-3, nullptr); }, "no thread pool");
+}
+
+// ---------------------------------------------------------------------------
 // The objective's terms and the switched baseline (SPEC 10).
 
 TEST(TrackingObjective, CountsTheNormalAxisOnlyInSwingAndNeverIntoTheGround) {

@@ -66,8 +66,11 @@ double ConditionScale(const DesignProblem& problem, ConditionId id);
 class DesignConstraints {
  public:
   /// `samples` per schedule period for the schedule conditions; Assumption 3
-  /// at every sample of `profile`. Preconditions: a valid problem, profile of
-  /// the problem's leg and gait.
+  /// at every sample of `profile`. Preconditions: a valid problem, `family`
+  /// of its gait's frequency, `profile` of its gait (same period, samples
+  /// that cover it), samples and groups >= 1; else throws
+  /// std::invalid_argument saying which and why. That the profile was
+  /// computed for the problem's leg is the caller's to keep.
   DesignConstraints(const DesignProblem& problem, const ScheduleFamily& family,
                     const TrajectoryProfile& profile, int samples, const ExtraMargins& extra,
                     int groups = 8);

@@ -81,6 +81,12 @@ struct DesignBounds {
   double max_relative_coupling = 0.5;
 };
 
+/// Checks the family and its bounds as DesignProblem::IsValid does (the
+/// harmonics 0 to 8, every range 0 < lower <= upper, the relative bounds in
+/// [0, 1)): on failure returns false and says which field and why.
+bool IsValidFamily(const ScheduleFamilyOptions& family, const DesignBounds& bounds,
+                   std::string* error);
+
 /// Terms and weights of the objective. The objective is
 ///   J = sum_s w_s mean_k w_p(t_k) ( |P e(t_k)|^2 + w_f |f - f_hat|^2 + w_c |f|^2
 ///                                   + w_tau |tau|^2 )

@@ -97,7 +97,8 @@ class TrackingObjective {
  public:
   /// `dt_s` > 0 replaces every scenario's integration step (the search's
   /// coarser step); 0 keeps each scenario's own (validation). `pool` must
-  /// outlive this object. Precondition: problem.IsValid().
+  /// outlive this object. Precondition: problem.IsValid(), dt_s finite and
+  /// >= 0, pool not null; else throws std::invalid_argument saying why.
   TrackingObjective(const DesignProblem& problem, double dt_s, ThreadPool* pool);
 
   /// Runs every scenario under `s` (its schedule field is ignored), or,

@@ -27,7 +27,8 @@ namespace vic::design {
 
 class ScheduleFamily {
  public:
-  /// Precondition: options and bounds valid (DesignProblem::IsValid).
+  /// Precondition: options and bounds valid (IsValidFamily) and omega finite
+  /// and > 0; else throws std::invalid_argument saying which field and why.
   ScheduleFamily(const ScheduleFamilyOptions& options, const DesignBounds& bounds,
                  double omega_rad_per_s);
 
