@@ -119,7 +119,7 @@ Assessment Assess(const DesignProblem& problem, const ImpedanceSchedule& s,
   if (std::abs(s.period_s() - gait_period) > 1e-9 * gait_period) {
     std::ostringstream m;
     m << "its period " << s.period_s() << " s is not the gait's " << gait_period
-      << " s: it is not locked to the gait cycle (SPEC 7)";
+      << " s: it is not locked to the gait cycle (docs/theory.md section 7)";
     a.notes.push_back(m.str());
   }
   Validate(s, nullptr, validation, &a);

@@ -1,16 +1,12 @@
 #include "vic/designer/design_problem.h"
 
 #include <cmath>
-#include <sstream>
+
+#include "vic/format_number.h"
+#include "vic/limits.h"
 
 namespace vic::design {
 namespace {
-
-std::string Num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 bool SameLeg(const LegModel& a, const LegModel& b) {
   for (int i = 0; i < 3; ++i) {
@@ -47,8 +43,8 @@ bool CheckRange(const PositiveRange& r, const char* field, const char* unit, std
     return true;
   }
   if (error) {
-    *error = std::string("bounds.") + field + " = [" + Num(r.lower) + ", " + Num(r.upper) +
-             "], expected 0 < lower <= upper (finite, in " + unit + ")";
+    *error = std::string("bounds.") + field + " = [" + FormatNumber(r.lower) + ", " +
+             FormatNumber(r.upper) + "], expected 0 < lower <= upper (finite, in " + unit + ")";
   }
   return false;
 }
@@ -75,9 +71,10 @@ bool SearchOptions::IsValid(std::string* error) const {
   if (local_evaluations < 0) return fail("local_evaluations must be >= 0");
   if (threads < 0) return fail("threads must be >= 0 (0 = all cores)");
   if (!(std::isfinite(design_dt_s) && design_dt_s >= 0.0))
-    return fail("design_dt_s = " + Num(design_dt_s) + ", expected >= 0 s (0 = each scenario's dt)");
+    return fail("design_dt_s = " + FormatNumber(design_dt_s) +
+                ", expected >= 0 s (0 = each scenario's dt)");
   if (!(std::isfinite(max_seconds) && max_seconds >= 0.0))
-    return fail("max_seconds = " + Num(max_seconds) + ", expected >= 0 s (0 = no limit)");
+    return fail("max_seconds = " + FormatNumber(max_seconds) + ", expected >= 0 s (0 = no limit)");
   return true;
 }
 
@@ -99,40 +96,48 @@ bool DesignProblem::IsValid(std::string* error) const {
   if (!CheckRange(bounds.K_N_per_m, "K_N_per_m", "N/m", error)) return false;
   if (!CheckRange(bounds.alpha_per_s, "alpha_per_s", "1/s", error)) return false;
   if (!(bounds.max_relative_harmonic >= 0.0 && bounds.max_relative_harmonic < 1.0))
-    return fail("bounds.max_relative_harmonic = " + Num(bounds.max_relative_harmonic) +
+    return fail("bounds.max_relative_harmonic = " + FormatNumber(bounds.max_relative_harmonic) +
                 ", expected 0 <= value < 1");
   if (!(bounds.max_relative_coupling >= 0.0 && bounds.max_relative_coupling < 1.0))
-    return fail("bounds.max_relative_coupling = " + Num(bounds.max_relative_coupling) +
+    return fail("bounds.max_relative_coupling = " + FormatNumber(bounds.max_relative_coupling) +
                 ", expected 0 <= value < 1");
-  if (!(std::isfinite(eps) && eps >= 0.0)) return fail("eps = " + Num(eps) + ", expected >= 0");
+  if (!(std::isfinite(eps) && eps >= 0.0))
+    return fail("eps = " + FormatNumber(eps) + ", expected >= 0");
   if (conditions != ConditionSet::kRederived)
     return fail(
         "conditions: only 'rederived' can be designed for; the paper's C4p is a total "
-        "time derivative and fails for every periodic schedule (SPEC 8)");
+        "time derivative and fails for every periodic schedule (docs/theory.md section 8)");
   if (design_samples < 8 || design_samples > 100000)
     return fail("design_samples = " + std::to_string(design_samples) + ", expected 8 to 100000");
   if (!(std::isfinite(trajectory_step_s) && trajectory_step_s > 0.0 &&
         trajectory_step_s <= gait.period_s))
-    return fail("trajectory_step_s = " + Num(trajectory_step_s) +
+    return fail("trajectory_step_s = " + FormatNumber(trajectory_step_s) +
                 ", expected 0 < step <= the gait period");
   if (!(std::isfinite(weights.stance_weight) && weights.stance_weight >= 0.0))
-    return fail("objective.stance_weight = " + Num(weights.stance_weight) + ", expected >= 0");
+    return fail("objective.stance_weight = " + FormatNumber(weights.stance_weight) +
+                ", expected >= 0");
+  // Named as the YAML keys of the objective section (io/design_problem_yaml.cc),
+  // so that a message points at the key to fix.
   if (!(std::isfinite(weights.force_error_m2_per_N2) && weights.force_error_m2_per_N2 >= 0.0))
-    return fail("weights.force_error_m2_per_N2 must be finite and >= 0");
+    return fail("objective.force_error_weight_m2_per_N2 = " +
+                FormatNumber(weights.force_error_m2_per_N2) + ", expected a finite value >= 0");
   if (!(std::isfinite(weights.contact_force_m2_per_N2) && weights.contact_force_m2_per_N2 >= 0.0))
-    return fail("weights.contact_force_m2_per_N2 must be finite and >= 0");
+    return fail("objective.contact_force_weight_m2_per_N2 = " +
+                FormatNumber(weights.contact_force_m2_per_N2) + ", expected a finite value >= 0");
   if (!(std::isfinite(weights.effort_m2_per_N2m2) && weights.effort_m2_per_N2m2 >= 0.0))
-    return fail("weights.effort_m2_per_N2m2 must be finite and >= 0");
+    return fail("objective.effort_weight_m2_per_N2m2 = " +
+                FormatNumber(weights.effort_m2_per_N2m2) + ", expected a finite value >= 0");
   if (!(std::isfinite(weights.continuous_sample_interval_s) &&
         weights.continuous_sample_interval_s > 0.0))
-    return fail("weights.continuous_sample_interval_s must be > 0 s");
+    return fail("objective.continuous_sample_interval_s = " +
+                FormatNumber(weights.continuous_sample_interval_s) + ", expected > 0 s");
   for (int i = 0; i < 3; ++i) {
     if (!(limits.max_torque_Nm[i] > 0.0))
       return fail("limits.max_torque_Nm[" + std::to_string(i) +
-                  "] = " + Num(limits.max_torque_Nm[i]) + ", expected > 0 N m (or .inf)");
+                  "] = " + FormatNumber(limits.max_torque_Nm[i]) + ", expected > 0 N m (or .inf)");
   }
   if (!(limits.peak_contact_force_N > 0.0))
-    return fail("limits.peak_contact_force_N = " + Num(limits.peak_contact_force_N) +
+    return fail("limits.peak_contact_force_N = " + FormatNumber(limits.peak_contact_force_N) +
                 ", expected > 0 N (or .inf)");
   if (scenarios.empty()) return fail("scenarios: expected at least one design scenario");
   double total_weight = 0.0;
@@ -141,7 +146,7 @@ bool DesignProblem::IsValid(std::string* error) const {
     const std::string field = "scenarios[" + std::to_string(i) + "]";
     if (!d.scenario.IsValid(&why)) return fail(field + ": " + why);
     if (!(std::isfinite(d.weight) && d.weight >= 0.0))
-      return fail(field + ".weight = " + Num(d.weight) + ", expected >= 0");
+      return fail(field + ".weight = " + FormatNumber(d.weight) + ", expected >= 0");
     total_weight += d.weight;
     if (!SameLeg(d.scenario.plant, leg))
       return fail(field + ": its plant is not the problem's leg");
@@ -151,11 +156,12 @@ bool DesignProblem::IsValid(std::string* error) const {
       return fail(field + " ('" + d.scenario.name +
                   "'): exact controller model, continuous control without limits or noise, no "
                   "contact and no initial error: e = 0 for every schedule, so it cannot rank "
-                  "schedules (SPEC 10). Add mass errors, a control rate, torque limits, an "
+                  "schedules (docs/theory.md section 10). Add mass errors, a control rate, torque "
+                  "limits, an "
                   "initial error or contact.");
     if (search.design_dt_s > 0.0 && d.scenario.controller.rate_Hz > 0.0 &&
         1.0 / d.scenario.controller.rate_Hz < search.design_dt_s * (1.0 - 1e-9))
-      return fail("search.design_dt_s = " + Num(search.design_dt_s) +
+      return fail("search.design_dt_s = " + FormatNumber(search.design_dt_s) +
                   " s is longer than the "
                   "control period of " +
                   field);
@@ -168,17 +174,23 @@ bool DesignProblem::IsValid(std::string* error) const {
       return fail("start: H_kg, D_N_s_per_m, K_N_per_m and alpha_per_s must be finite and > 0");
   }
   if (!search.IsValid(&why)) return fail(why);
+  if (acceptance.certifier.initial_intervals < 1 ||
+      acceptance.certifier.initial_intervals > limits::kMaxCertifierIntervals)
+    return fail("acceptance.certifier_intervals = " +
+                std::to_string(acceptance.certifier.initial_intervals) + ", expected 1 to " +
+                std::to_string(limits::kMaxCertifierIntervals) + " (src/vic/limits.h)");
   CertifierOptions certifier = acceptance.certifier;
   certifier.eps = eps;
   if (!certifier.IsValid(&why)) return fail("acceptance.certifier: " + why);
   if (acceptance.max_tightening_rounds < 0 || acceptance.max_tightening_rounds > 10)
-    return fail("acceptance.max_tightening_rounds must be 0 to 10");
+    return fail("acceptance.max_tightening_rounds = " +
+                std::to_string(acceptance.max_tightening_rounds) + ", expected 0 to 10");
   if (!(std::isfinite(export_rate_Hz) && export_rate_Hz > 0.0))
-    return fail("export_rate_Hz = " + Num(export_rate_Hz) + ", expected > 0 Hz");
+    return fail("export_rate_Hz = " + FormatNumber(export_rate_Hz) + ", expected > 0 Hz");
   const double rows = export_rate_Hz * gait.period_s;
   if (std::abs(rows - std::round(rows)) > 1e-6 * rows || std::round(rows) < 2)
-    return fail("export_rate_Hz = " + Num(export_rate_Hz) + ": rate * gait period (" +
-                Num(gait.period_s) + " s) must be a whole number of rows >= 2");
+    return fail("export_rate_Hz = " + FormatNumber(export_rate_Hz) + ": rate * gait period (" +
+                FormatNumber(gait.period_s) + " s) must be a whole number of rows >= 2");
   return true;
 }
 

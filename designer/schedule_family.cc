@@ -1,6 +1,6 @@
 #include "vic/designer/schedule_family.h"
 
-#include <sstream>
+#include "vic/format_number.h"
 
 namespace vic::design {
 namespace {
@@ -8,12 +8,6 @@ namespace {
 const char* const kMatrix[3] = {"H", "D", "K"};
 const char* const kBoundField[3] = {"bounds.H_kg", "bounds.D_N_s_per_m", "bounds.K_N_per_m"};
 const char* const kUnit[3] = {"kg", "N s/m", "N/m"};
-
-std::string Num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 }  // namespace
 
@@ -68,19 +62,20 @@ std::string ScheduleFamily::BoundDescription(int variable, bool upper) const {
   if (dot != std::string::npos) name = name.substr(dot + 1);
   if (name == "alpha") {
     return std::string("bounds.alpha_per_s ") + (upper ? "upper (" : "lower (") +
-           Num(upper ? bounds_.alpha_per_s.upper : bounds_.alpha_per_s.lower) + " 1/s)";
+           FormatNumber(upper ? bounds_.alpha_per_s.upper : bounds_.alpha_per_s.lower) + " 1/s)";
   }
   const int m = name[0] == 'H' ? 0 : name[0] == 'D' ? 1 : 2;
   if (name[1] == '0' && name[3] == name[4]) {
     return std::string(kBoundField[m]) + (upper ? " upper (" : " lower (") +
-           Num(upper ? range_[m].upper : range_[m].lower) + " " + kUnit[m] + ") on " + name;
+           FormatNumber(upper ? range_[m].upper : range_[m].lower) + " " + kUnit[m] + ") on " +
+           name;
   }
   if (name[1] == '0') {
-    return std::string("bounds.max_relative_coupling (") + Num(bounds_.max_relative_coupling) +
-           ") on " + name;
+    return std::string("bounds.max_relative_coupling (") +
+           FormatNumber(bounds_.max_relative_coupling) + ") on " + name;
   }
-  return std::string("bounds.max_relative_harmonic (") + Num(bounds_.max_relative_harmonic) +
-         ") on " + name;
+  return std::string("bounds.max_relative_harmonic (") +
+         FormatNumber(bounds_.max_relative_harmonic) + ") on " + name;
 }
 
 bool ScheduleFamily::Encode(const ImpedanceSchedule& s, std::vector<double>* x,
@@ -104,8 +99,9 @@ bool ScheduleFamily::EncodeOne(const ImpedanceSchedule& s, std::vector<double>* 
     return false;
   };
   if (std::abs(s.omega_rad_per_s - omega_) > 1e-12 * omega_)
-    return fail("its base frequency " + Num(s.omega_rad_per_s) + " rad/s is not the family's " +
-                Num(omega_) + " rad/s (2 pi / gait period)");
+    return fail("its base frequency " + FormatNumber(s.omega_rad_per_s) +
+                " rad/s is not the family's " + FormatNumber(omega_) +
+                " rad/s (2 pi / gait period)");
   const FourierMatrixSeries<double>* series[3] = {&s.H, &s.D, &s.K};
   const int N = options_.harmonics;
   const double tol = 1e-9;
@@ -126,7 +122,8 @@ bool ScheduleFamily::EncodeOne(const ImpedanceSchedule& s, std::vector<double>* 
       if (!(diagonal[i] > 0.0) || u < -tol || u > 1.0 + tol ||
           (L == 0.0 && std::abs(diagonal[i] - range_[m].lower) > tol * range_[m].lower))
         return fail(std::string(kMatrix[m]) + "0_" + std::to_string(i + 1) + std::to_string(i + 1) +
-                    " = " + Num(diagonal[i]) + " " + kUnit[m] + " is outside " + kBoundField[m]);
+                    " = " + FormatNumber(diagonal[i]) + " " + kUnit[m] + " is outside " +
+                    kBoundField[m]);
       out.push_back(std::min(1.0, std::max(0.0, u)));
     }
     auto relative = [&](const Matrix3d& A, const Entry& e, double limit, const std::string& name,
@@ -135,7 +132,8 @@ bool ScheduleFamily::EncodeOne(const ImpedanceSchedule& s, std::vector<double>* 
       *r = A(e.i, e.j) / sc;
       if (std::abs(*r) > limit + tol) {
         if (why)
-          *why = name + " = " + Num(A(e.i, e.j)) + " is beyond its relative bound " + Num(limit);
+          *why = name + " = " + FormatNumber(A(e.i, e.j)) + " is beyond its relative bound " +
+                 FormatNumber(limit);
         return false;
       }
       *r = std::min(limit, std::max(-limit, *r));
@@ -174,7 +172,7 @@ bool ScheduleFamily::EncodeOne(const ImpedanceSchedule& s, std::vector<double>* 
   const double La = std::log(bounds_.alpha_per_s.upper / bounds_.alpha_per_s.lower);
   const double ua = La > 0.0 ? std::log(s.alpha / bounds_.alpha_per_s.lower) / La : 0.0;
   if (!(s.alpha > 0.0) || ua < -tol || ua > 1.0 + tol)
-    return fail("alpha = " + Num(s.alpha) + " 1/s is outside bounds.alpha_per_s");
+    return fail("alpha = " + FormatNumber(s.alpha) + " 1/s is outside bounds.alpha_per_s");
   out.push_back(std::min(1.0, std::max(0.0, ua)));
   *x = out;
   return true;

@@ -17,6 +17,7 @@ add_library(vic_io
   robot_gain_table.cc
   robot_params_yaml.cc
   gain_table_header.cc
+  json_input.cc
   certificate_json.cc
   certificate_check.cc
   design_export.cc

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "vic/certifier.h"
+#include "vic/format_number.h"
 #include "vic/io/certificate_json.h"
 #include "vic/io/gain_table_header.h"
 #include "vic/io/input_error.h"
@@ -33,13 +34,6 @@ bool ReadBytes(const std::string& path, std::string* out) {
   s << in.rdbuf();
   *out = s.str();
   return true;
-}
-
-std::string Num(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
 }
 
 bool FindScheduleCondition(const std::string& name, ConditionId* id) {
@@ -119,11 +113,12 @@ CertificateRecheck RecheckCertificate(const std::string& certificate_path,
                     recorded.value("alpha", 0.0) == s.alpha &&
                     recorded.value("harmonics", -1) == harmonics;
   add(names["schedule"] + ": w, alpha, harmonics", same,
-      "w = " + Num(s.omega_rad_per_s) + " rad/s, alpha = " + Num(s.alpha) + " 1/s, " +
-          std::to_string(harmonics) + " harmonics" +
+      "w = " + FormatExact(s.omega_rad_per_s) + " rad/s, alpha = " + FormatExact(s.alpha) +
+          " 1/s, " + std::to_string(harmonics) + " harmonics" +
           (same ? ""
-                : "; the certificate says w = " + Num(recorded.value("omega_rad_per_s", 0.0)) +
-                      ", alpha = " + Num(recorded.value("alpha", 0.0)) + ", " +
+                : "; the certificate says w = " +
+                      FormatExact(recorded.value("omega_rad_per_s", 0.0)) +
+                      ", alpha = " + FormatExact(recorded.value("alpha", 0.0)) + ", " +
                       std::to_string(recorded.value("harmonics", -1)) + " harmonics"));
   const nlohmann::json& table = j.at("gain_table");
   const bool certified = j.at("certified").get<bool>();
@@ -174,14 +169,14 @@ CertificateRecheck RecheckCertificate(const std::string& certificate_path,
         d.margin_tolerance + kMarginRelSlack * PreparedCondition(s, id).norm_bound();
     const double worst = c.at("worst_margin").get<double>();
     bool ok = worst >= d.margin_lower_bound - slack;
-    std::string detail = "the minimum margin is in [" + Num(d.margin_lower_bound) + ", " +
-                         Num(d.worst_margin) + "] " + ConditionUnit(id);
-    if (!ok) detail += "; the certificate's worst margin " + Num(worst) + " lies below it";
+    std::string detail = "the minimum margin is in [" + FormatExact(d.margin_lower_bound) + ", " +
+                         FormatExact(d.worst_margin) + "] " + ConditionUnit(id);
+    if (!ok) detail += "; the certificate's worst margin " + FormatExact(worst) + " lies below it";
     const nlohmann::json& lower = c.at("margin_lower_bound");
     if (lower.is_number() && lower.get<double>() > d.worst_margin + slack) {
       ok = false;
-      detail +=
-          "; the certificate's proven lower bound " + Num(lower.get<double>()) + " lies above it";
+      detail += "; the certificate's proven lower bound " + FormatExact(lower.get<double>()) +
+                " lies above it";
     }
     add(name + ": margins", ok, detail);
   }

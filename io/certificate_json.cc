@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "vic/io/input_error.h"
+#include "vic/io/json_input.h"
 #include "vic/io/verify_report.h"
 
 namespace vic::io {
@@ -98,54 +99,44 @@ nlohmann::json CertificateJson(const ImpedanceSchedule& s, const ExportRecord& r
 }
 
 CertificateSummary ParseCertificateJson(const std::string& text, const std::string& file) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(file, "", std::string("malformed JSON: ") + e.what());
-  }
-  auto get = [&](const nlohmann::json& node, const char* key,
-                 const std::string& path) -> const nlohmann::json& {
-    if (!node.is_object() || !node.contains(key))
-      throw InputError(file, path + key, "missing field");
-    return node.at(key);
-  };
+  const JsonInput in(text, file);
+  const nlohmann::json& j = in.root();
   CertificateSummary c;
   try {
-    if (get(j, "format", "") != "vic-certificate")
+    if (in.Get(j, "format", "") != "vic-certificate")
       throw InputError(file, "format", "not a vic certificate");
-    c.certified = get(j, "certified", "").get<bool>();
-    c.status = get(j, "status", "").get<std::string>();
-    const nlohmann::json& checks = get(j, "checks", "");
-    c.eps = get(checks, "eps", "checks.").get<double>();
-    c.condition_set = get(checks, "condition_set", "checks.").get<std::string>();
-    for (const nlohmann::json& r : get(j, "conditions", "")) {
-      c.conditions.push_back({get(r, "id", "conditions[].").get<std::string>(),
-                              get(r, "verdict", "conditions[].").get<std::string>(),
-                              get(r, "method", "conditions[].").get<std::string>(),
-                              get(r, "worst_margin", "conditions[].").get<double>(),
-                              get(r, "worst_margin_time_s", "conditions[].").get<double>()});
+    c.certified = in.Get(j, "certified", "").get<bool>();
+    c.status = in.Get(j, "status", "").get<std::string>();
+    const nlohmann::json& checks = in.Get(j, "checks", "");
+    c.eps = in.Get(checks, "eps", "checks.").get<double>();
+    c.condition_set = in.Get(checks, "condition_set", "checks.").get<std::string>();
+    for (const nlohmann::json& r : in.Get(j, "conditions", "")) {
+      c.conditions.push_back({in.Get(r, "id", "conditions[].").get<std::string>(),
+                              in.Get(r, "verdict", "conditions[].").get<std::string>(),
+                              in.Get(r, "method", "conditions[].").get<std::string>(),
+                              in.Get(r, "worst_margin", "conditions[].").get<double>(),
+                              in.Get(r, "worst_margin_time_s", "conditions[].").get<double>()});
     }
-    const nlohmann::json& table = get(j, "gain_table", "");
-    c.table_sha256 = get(table, "sha256", "gain_table.").get<std::string>();
-    c.rate_Hz = get(table, "rate_Hz", "gain_table.").get<double>();
-    c.rows = get(table, "rows", "gain_table.").get<int>();
-    const nlohmann::json& validation = get(j, "validation", "");
-    const nlohmann::json& objective = get(validation, "objective_m", "validation.");
+    const nlohmann::json& table = in.Get(j, "gain_table", "");
+    c.table_sha256 = in.Get(table, "sha256", "gain_table.").get<std::string>();
+    c.rate_Hz = in.Get(table, "rate_Hz", "gain_table.").get<double>();
+    c.rows = in.Get(table, "rows", "gain_table.").get<int>();
+    const nlohmann::json& validation = in.Get(j, "validation", "");
+    const nlohmann::json& objective = in.Get(validation, "objective_m", "validation.");
     c.validation_objective_m = objective.is_null() ? std::nan("") : objective.get<double>();
-    for (const nlohmann::json& r : get(validation, "scenarios", "validation.")) {
+    for (const nlohmann::json& r : in.Get(validation, "scenarios", "validation.")) {
       CertificateSummary::Run run;
-      run.name = get(r, "name", "validation.scenarios[].").get<std::string>();
-      run.ok = get(r, "ok", "validation.scenarios[].").get<bool>();
-      run.rms_error_m = get(r, "rms_error_m", "validation.scenarios[].").get<double>();
-      run.max_error_m = get(r, "max_error_m", "validation.scenarios[].").get<double>();
+      run.name = in.Get(r, "name", "validation.scenarios[].").get<std::string>();
+      run.ok = in.Get(r, "ok", "validation.scenarios[].").get<bool>();
+      run.rms_error_m = in.Get(r, "rms_error_m", "validation.scenarios[].").get<double>();
+      run.max_error_m = in.Get(r, "max_error_m", "validation.scenarios[].").get<double>();
       run.peak_contact_force_N =
-          get(r, "peak_contact_force_N", "validation.scenarios[].").get<double>();
-      const nlohmann::json& tau = get(r, "max_torque_Nm", "validation.scenarios[].");
+          in.Get(r, "peak_contact_force_N", "validation.scenarios[].").get<double>();
+      const nlohmann::json& tau = in.Get(r, "max_torque_Nm", "validation.scenarios[].");
       for (int i = 0; i < 3; ++i) run.max_torque_Nm[i] = tau.at(i).get<double>();
       c.validation.push_back(run);
     }
-    c.files = get(j, "files", "");
+    c.files = in.Get(j, "files", "");
   } catch (const nlohmann::json::exception& e) {
     throw InputError(file, "", std::string("unexpected certificate content: ") + e.what());
   }

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "vic/io/input_error.h"
+#include "vic/io/json_input.h"
 
 namespace vic::io {
 namespace {
@@ -57,18 +58,8 @@ nlohmann::json ComparisonJson(const DesignComparison& c) {
 }
 
 DesignComparison ParseComparisonJson(const std::string& text, const std::string& file) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(file, "", std::string("malformed JSON: ") + e.what());
-  }
-  auto get = [&](const nlohmann::json& node, const char* key,
-                 const std::string& path) -> const nlohmann::json& {
-    if (!node.is_object() || !node.contains(key))
-      throw InputError(file, path + key, "missing field");
-    return node.at(key);
-  };
+  const JsonInput in(text, file);
+  const nlohmann::json& j = in.root();
   // A number, or null read as NaN.
   auto number = [&](const nlohmann::json& v, const std::string& path) {
     if (v.is_null()) return std::nan("");
@@ -76,41 +67,41 @@ DesignComparison ParseComparisonJson(const std::string& text, const std::string&
     return v.get<double>();
   };
   DesignComparison c;
-  if (get(j, "format", "") != kFormat)
+  if (in.Get(j, "format", "") != kFormat)
     throw InputError(file, "format", std::string("expected \"") + kFormat + "\"");
-  const nlohmann::json& schedules = get(j, "schedules", "");
+  const nlohmann::json& schedules = in.Get(j, "schedules", "");
   if (!schedules.is_array()) throw InputError(file, "schedules", "expected an array");
   for (std::size_t i = 0; i < schedules.size(); ++i) {
     const nlohmann::json& e = schedules[i];
     const std::string at = "schedules[" + std::to_string(i) + "].";
     ScheduleScore s;
-    const nlohmann::json& name = get(e, "name", at);
+    const nlohmann::json& name = in.Get(e, "name", at);
     const std::vector<std::string>& names = ComparisonScheduleNames();
     if (!name.is_string() ||
         std::find(names.begin(), names.end(), name.get<std::string>()) == names.end())
       throw InputError(file, at + "name", "expected \"designed\", \"constant\" or \"switched\"");
     s.name = name.get<std::string>();
-    const nlohmann::json& certified = get(e, "certified", at);
+    const nlohmann::json& certified = in.Get(e, "certified", at);
     if (!certified.is_boolean()) throw InputError(file, at + "certified", "expected true or false");
     s.certified = certified.get<bool>();
-    s.swing_rms_error_m = number(get(e, "swing_rms_error_m", at), at + "swing_rms_error_m");
-    s.stance_tangential_rms_error_m =
-        number(get(e, "stance_tangential_rms_error_m", at), at + "stance_tangential_rms_error_m");
+    s.swing_rms_error_m = number(in.Get(e, "swing_rms_error_m", at), at + "swing_rms_error_m");
+    s.stance_tangential_rms_error_m = number(in.Get(e, "stance_tangential_rms_error_m", at),
+                                             at + "stance_tangential_rms_error_m");
     s.peak_contact_force_N =
-        number(get(e, "peak_contact_force_N", at), at + "peak_contact_force_N");
-    const nlohmann::json& tau = get(e, "max_torque_Nm", at);
+        number(in.Get(e, "peak_contact_force_N", at), at + "peak_contact_force_N");
+    const nlohmann::json& tau = in.Get(e, "max_torque_Nm", at);
     if (!tau.is_array() || tau.size() != 3)
       throw InputError(file, at + "max_torque_Nm", "expected 3 numbers (or null)");
     for (int k = 0; k < 3; ++k) {
       s.max_torque_Nm[k] = number(tau[k], at + "max_torque_Nm[" + std::to_string(k) + "]");
     }
-    s.objective_m = number(get(e, "objective", at), at + "objective");
+    s.objective_m = number(in.Get(e, "objective", at), at + "objective");
     c.schedules.push_back(s);
   }
   c.ratio_designed_to_constant =
-      number(get(j, "ratio_designed_to_constant", ""), "ratio_designed_to_constant");
+      number(in.Get(j, "ratio_designed_to_constant", ""), "ratio_designed_to_constant");
   c.ratio_designed_to_switched =
-      number(get(j, "ratio_designed_to_switched", ""), "ratio_designed_to_switched");
+      number(in.Get(j, "ratio_designed_to_switched", ""), "ratio_designed_to_switched");
   return c;
 }
 

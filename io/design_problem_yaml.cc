@@ -168,7 +168,8 @@ DesignProblem ReadDesignProblem(const YamlNode& root) {
     if (set != "rederived") {
       v->Fail(
           "only 'rederived' can be designed for: the paper's C4p is a total time derivative "
-          "and fails somewhere in every period of every periodic schedule (SPEC 8)");
+          "and fails somewhere in every period of every periodic schedule (docs/theory.md section "
+          "8)");
     }
   }
   if (const auto v = root.Optional("design_samples")) {

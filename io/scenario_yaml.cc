@@ -110,7 +110,9 @@ sim::ControllerOptions ReadController(const YamlNode& node, const LegModel& plan
     }
     c.observer_gain_X = x->ScalarDiagonalOrMatrix3("s/kg");
     if (!(std::abs(c.observer_gain_X.determinant()) > 0.0)) {
-      x->Fail("expected an invertible gain X in s/kg (SPEC 6), got a singular matrix");
+      x->Fail(
+          "expected an invertible gain X in s/kg (docs/theory.md section 6), got a singular "
+          "matrix");
     }
   }
   if (const auto t = node.Optional("torque_limits")) {

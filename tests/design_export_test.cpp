@@ -45,10 +45,6 @@ using testing::WriteText;
 
 using testing::kReducedProblem;
 
-design::DesignProblem ReducedProblem() {
-  return ReadDesignProblem(YamlNode::LoadString(kReducedProblem, "reduced.yaml"));
-}
-
 // A schedule of the paper leg's family that passes every check of the
 // reduced problem: H inside Assumption 3's band, stiff, slowly varying.
 ImpedanceSchedule GoodSchedule(bool full) {
@@ -139,7 +135,7 @@ class Exports : public ::testing::TestWithParam<bool> {};
 
 TEST_P(Exports, EveryFormatRoundTrips) {
   const bool full = GetParam();
-  const design::DesignProblem p = ReducedProblem();
+  const design::DesignProblem p = testing::ReducedDesignProblem();
   design::ThreadPool pool(2);
   const ImpedanceSchedule s = GoodSchedule(full);
   const ExportRecord record = Record(p, s, &pool);
@@ -221,7 +217,7 @@ TEST_P(Exports, EveryFormatRoundTrips) {
 INSTANTIATE_TEST_SUITE_P(DiagonalAndFull, Exports, ::testing::Values(false, true));
 
 TEST(Exports, TheExportedTableReverifies) {
-  const design::DesignProblem p = ReducedProblem();
+  const design::DesignProblem p = testing::ReducedDesignProblem();
   design::ThreadPool pool(2);
   const ImpedanceSchedule s = GoodSchedule(false);
   TempDir dir("reverify");
@@ -242,7 +238,7 @@ TEST(Exports, TheExportedTableReverifies) {
 }
 
 TEST(Exports, TheHeaderIsC) {
-  const design::DesignProblem p = ReducedProblem();
+  const design::DesignProblem p = testing::ReducedDesignProblem();
   design::ThreadPool pool(1);
   const ImpedanceSchedule s = GoodSchedule(true);
   TempDir dir("header");
@@ -260,7 +256,7 @@ TEST(Exports, TheHeaderIsC) {
 }
 
 TEST(Exports, AnUncertifiedScheduleSaysSoInEveryFile) {
-  const design::DesignProblem p = ReducedProblem();
+  const design::DesignProblem p = testing::ReducedDesignProblem();
   design::ThreadPool pool(1);
   const ImpedanceSchedule s = PaperSchedule();  // period 4 s, H far below Assumption 3
   const ExportRecord record = Record(p, s, &pool);
@@ -279,7 +275,7 @@ TEST(Exports, AnUncertifiedScheduleSaysSoInEveryFile) {
 }
 
 TEST(Exports, NothingIsOverwrittenWithoutForce) {
-  const design::DesignProblem p = ReducedProblem();
+  const design::DesignProblem p = testing::ReducedDesignProblem();
   design::ThreadPool pool(1);
   const ImpedanceSchedule s = GoodSchedule(false);
   const ExportRecord record = Record(p, s, &pool);

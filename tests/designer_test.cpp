@@ -23,18 +23,11 @@
 #include "vic/designer/schedule_family.h"
 #include "vic/designer/search.h"
 #include "vic/designer/thread_pool.h"
-#include "vic/io/design_problem_yaml.h"
-#include "vic/io/input_error.h"
-#include "vic/io/yaml_util.h"
 
 namespace vic::design {
 namespace {
 
-using vic::testing::kReducedProblem;
-
-DesignProblem ReducedProblem() {
-  return io::ReadDesignProblem(io::YamlNode::LoadString(kReducedProblem, "reduced.yaml"));
-}
+using vic::testing::ReducedDesignProblem;
 
 TrajectoryProfile Profile(const DesignProblem& p) {
   TrajectoryProfile profile;
@@ -122,7 +115,7 @@ TEST(ScheduleFamily, JetDecodeCarriesTheDerivative) {
 // ---------------------------------------------------------------------------
 
 TEST(DesignConstraints, EqualTheConditionMarginsAtTheSamples) {
-  const DesignProblem p = ReducedProblem();
+  const DesignProblem p = ReducedDesignProblem();
   const TrajectoryProfile profile = Profile(p);
   const ScheduleFamily f(p.family, p.bounds, p.omega_rad_per_s());
   const int samples = 16;
@@ -164,7 +157,7 @@ TEST(DesignConstraints, EqualTheConditionMarginsAtTheSamples) {
 }
 
 TEST(DesignConstraints, JetEvaluationMatchesDoubleAndFiniteDifferences) {
-  const DesignProblem p = ReducedProblem();
+  const DesignProblem p = ReducedDesignProblem();
   const TrajectoryProfile profile = Profile(p);
   const ScheduleFamily f(p.family, p.bounds, p.omega_rad_per_s());
   const DesignConstraints c(p, f, profile, 32, ExtraMargins{});
@@ -196,7 +189,7 @@ TEST(DesignConstraints, JetEvaluationMatchesDoubleAndFiniteDifferences) {
 }
 
 TEST(DesignConstraints, DescribeNamesTheViolatedConditionAndWhen) {
-  const DesignProblem p = ReducedProblem();
+  const DesignProblem p = ReducedDesignProblem();
   const TrajectoryProfile profile = Profile(p);
   const ScheduleFamily f(p.family, p.bounds, p.omega_rad_per_s());
   const DesignConstraints c(p, f, profile, 32, ExtraMargins{});
@@ -231,7 +224,7 @@ TEST(ThreadPool, RunsEveryTaskOnceAndRethrowsTheFirstError) {
 }
 
 TEST(TrackingObjective, ResidualsSquaredSumToTheObjective) {
-  const DesignProblem p = ReducedProblem();
+  const DesignProblem p = ReducedDesignProblem();
   ThreadPool pool(2);
   const TrackingObjective obj(p, 1e-3, &pool);
   const ScheduleFamily f(p.family, p.bounds, p.omega_rad_per_s());
@@ -255,7 +248,7 @@ TEST(TrackingObjective, ResidualsSquaredSumToTheObjective) {
 }
 
 TEST(TrackingObjective, JacobianMatchesCentralDifferences) {
-  DesignProblem p = ReducedProblem();
+  DesignProblem p = ReducedDesignProblem();
   // Without ground damping the contact force is continuous at touch-down
   // (k pen = 0 there). With damping it jumps by c v, and the forward-mode
   // derivative, which holds the located crossing time fixed, misses that
@@ -306,7 +299,7 @@ TEST(TrackingObjective, JacobianMatchesCentralDifferences) {
 // differences of J, on every variable of a harmonic family (ground damping 0:
 // see JacobianMatchesCentralDifferences), and equal to 2 r^T dr/dx.
 TEST(TrackingObjective, GradientMatchesCentralDifferencesAndTheJacobian) {
-  DesignProblem p = ReducedProblem();
+  DesignProblem p = ReducedDesignProblem();
   p.scenarios[0].scenario.environment.ground_damping_N_s_per_m = 0.0;
   ThreadPool pool(2);
   const TrackingObjective obj(p, 1e-3, &pool);
@@ -352,7 +345,7 @@ TEST(TrackingObjective, GradientMatchesCentralDifferencesAndTheJacobian) {
 }
 
 TEST(DesignConstraints, JacobianMatchesCentralDifferences) {
-  const DesignProblem p = ReducedProblem();
+  const DesignProblem p = ReducedDesignProblem();
   const TrajectoryProfile profile = Profile(p);
   const ScheduleFamily f({2, MatrixStructure::kFull}, p.bounds, p.omega_rad_per_s());
   const DesignConstraints c(p, f, profile, 32, ExtraMargins{});
@@ -379,7 +372,7 @@ TEST(DesignConstraints, JacobianMatchesCentralDifferences) {
 }
 
 TEST(TrackingObjective, DoesNotDependOnTheThreadCount) {
-  DesignProblem p = ReducedProblem();
+  DesignProblem p = ReducedDesignProblem();
   // Two scenarios so that there is something to run in parallel.
   p.scenarios.push_back(p.scenarios[0]);
   p.scenarios[1].scenario.controller_model = ScaleMasses(p.leg, {1.2, 0.8, 1.2});
@@ -395,56 +388,10 @@ TEST(TrackingObjective, DoesNotDependOnTheThreadCount) {
 
 // ---------------------------------------------------------------------------
 
-TEST(DesignProblem, RejectsAScenarioWhereGainsCannotMatter) {
-  DesignProblem p = ReducedProblem();
-  sim::Scenario& s = p.scenarios[0].scenario;
-  s.controller_model = s.plant;
-  s.controller.rate_Hz = 0.0;
-  s.controller.torque_limits = false;
-  s.environment.kind = sim::EnvironmentKind::kFree;
-  s.integration.initial_position_error_m.setZero();
-  std::string why;
-  EXPECT_FALSE(p.IsValid(&why));
-  EXPECT_NE(why.find("e = 0 for every schedule"), std::string::npos) << why;
-}
-
-TEST(DesignProblem, LoaderNamesTheFieldOfABadValue) {
-  std::string text = kReducedProblem;
-  text.replace(text.find("H_kg: 0.2"), 9, "H_kg: -1");
-  try {
-    io::ReadDesignProblem(io::YamlNode::LoadString(text, "bad.yaml"));
-    FAIL() << "accepted a negative start H";
-  } catch (const io::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.yaml: start.H_kg"), std::string::npos) << e.what();
-  }
-  text = kReducedProblem;
-  text.replace(text.find("family: {harmonics: 1}"), 22, "family: {harmonic: 1}");
-  EXPECT_THROW(io::ReadDesignProblem(io::YamlNode::LoadString(text, "bad.yaml")), io::InputError);
-}
-
-TEST(DefaultDesignProblem, IsValidAndMakesGainsMatter) {
-  const DesignProblem p = io::DefaultDesignProblem();
-  std::string why;
-  EXPECT_TRUE(p.IsValid(&why)) << why;
-  ASSERT_EQ(p.scenarios.size(), 2u);
-  for (const DesignScenario& d : p.scenarios) {
-    EXPECT_GT(d.scenario.controller.rate_Hz, 0.0);
-    EXPECT_TRUE(d.scenario.controller.torque_limits);
-    EXPECT_GT(d.scenario.integration.initial_position_error_m.norm(), 0.0);
-  }
-  EXPECT_EQ(p.scenarios[0].scenario.environment.kind, sim::EnvironmentKind::kStanceForce);
-  EXPECT_EQ(p.scenarios[1].scenario.environment.kind, sim::EnvironmentKind::kGround);
-  EXPECT_NE(p.scenarios[1].scenario.environment.ground[0].stiffness_N_per_m,
-            p.scenarios[1].scenario.environment.ground[1].stiffness_N_per_m);
-  // The built-in text is the data file.
-  EXPECT_EQ(io::DefaultDesignProblemText(),
-            vic::testing::ReadText(std::string(VIC_SOURCE_DIR) + "/data/default_design.yaml"));
-}
-
 // ---------------------------------------------------------------------------
 
 TEST(Search, NeverLosesItsFeasibleStartAndEndsFeasible) {
-  const DesignProblem p = ReducedProblem();
+  const DesignProblem p = ReducedDesignProblem();
   const TrajectoryProfile profile = Profile(p);
   ThreadPool pool(2);
   const ScheduleFamily f(p.family, p.bounds, p.omega_rad_per_s());
@@ -482,7 +429,7 @@ TEST(Search, NeverLosesItsFeasibleStartAndEndsFeasible) {
 }
 
 TEST(Design, FixedSeedGivesTheSameResultTwice) {
-  DesignProblem p = ReducedProblem();
+  DesignProblem p = ReducedDesignProblem();
   p.search.threads = 2;
   const DesignResult a = Design(p, nullptr);
   p.search.threads = 1;  // and the thread count does not matter either
@@ -496,7 +443,7 @@ TEST(Design, FixedSeedGivesTheSameResultTwice) {
 }
 
 TEST(Design, ReducedProblemIsCertifiedAndNoWorseThanConstant) {
-  const DesignProblem p = ReducedProblem();
+  const DesignProblem p = ReducedDesignProblem();
   const DesignResult r = Design(p, nullptr);
   ASSERT_TRUE(r.constant.has_value());
   ASSERT_TRUE(r.variable.accepted)
@@ -536,7 +483,7 @@ TEST(Design, ReducedProblemIsCertifiedAndNoWorseThanConstant) {
 }
 
 TEST(Design, InfeasibleBoundsEndWithTheBindingConstraints) {
-  DesignProblem p = ReducedProblem();
+  DesignProblem p = ReducedDesignProblem();
   // H below lambda_min(M_e) ~ 0.13 kg everywhere: Assumption 3 cannot hold.
   p.bounds.H_kg = {0.01, 0.05};
   p.start->H_kg = 0.05;
@@ -554,7 +501,7 @@ TEST(Design, InfeasibleBoundsEndWithTheBindingConstraints) {
 }
 
 TEST(Acceptance, RejectsAScheduleThatBreaksC4OnlyBetweenTheSamplesOfACoarseGrid) {
-  const DesignProblem p = ReducedProblem();
+  const DesignProblem p = ReducedDesignProblem();
   const TrajectoryProfile profile = Profile(p);
   ThreadPool pool(1);
   const TrackingObjective validation(p, 0.0, &pool);
@@ -610,7 +557,7 @@ TEST(ExtraMargins, EveryConstrainedConditionHasItsOwnEntry) {
 // The objective's terms and the switched baseline (SPEC 10).
 
 TEST(TrackingObjective, CountsTheNormalAxisOnlyInSwingAndNeverIntoTheGround) {
-  DesignProblem p = ReducedProblem();
+  DesignProblem p = ReducedDesignProblem();
   p.scenarios[0].scenario.integration.duration_s = 0.6;  // swing, early touch-down, stance
   ThreadPool pool(1);
   const TrackingObjective obj(p, 1e-3, &pool);
@@ -653,7 +600,7 @@ TEST(TrackingObjective, CountsTheNormalAxisOnlyInSwingAndNeverIntoTheGround) {
 }
 
 TEST(SwitchedFamily, EqualSetsRunAsTheConstantScheduleAndDifferentSetsSwitch) {
-  const DesignProblem p = ReducedProblem();
+  const DesignProblem p = ReducedDesignProblem();
   ThreadPool pool(1);
   const TrackingObjective obj(p, 1e-3, &pool);
   ScheduleFamilyOptions o;

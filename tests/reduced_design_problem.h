@@ -1,5 +1,9 @@
 #pragma once
-// A small design problem shared by designer_test and design_export_test.
+// A small design problem shared by the designer's and the exports' tests.
+
+#include "vic/designer/design_problem.h"
+#include "vic/io/design_problem_yaml.h"
+#include "vic/io/yaml_util.h"
 
 namespace vic::testing {
 
@@ -29,5 +33,10 @@ scenarios:
     integration: {duration_s: 0.4, dt_s: 1.0e-4, initial_position_error_m: [0.002, 0, 0.002]}
 search: {gradient_evaluations: 6, random_starts: 1}
 )";
+
+/// kReducedProblem read as the file "reduced.yaml".
+inline design::DesignProblem ReducedDesignProblem() {
+  return io::ReadDesignProblem(io::YamlNode::LoadString(kReducedProblem, "reduced.yaml"));
+}
 
 }  // namespace vic::testing

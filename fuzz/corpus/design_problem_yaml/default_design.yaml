@@ -1,18 +1,31 @@
 # The default design problem: what `vic design` runs without arguments
-# (SPEC 10). It is built into the program from this file; run a copy with
+# (docs/theory.md section 10). It is built into the program from
+# this file; run a copy with
 #
 #   vic design data/default_design.yaml --out out/my_design
 #
-# A problem where gains matter on a real leg: the controller's model of the
-# leg has mass errors, it runs at 500 Hz with the torque held between
-# updates, the actuators saturate, the foot starts off its path, and in
-# stance it meets a 0.3 N contact force in one scenario and a compliant
-# ground of uneven stiffness in the other. With an exact model, exact force
+# A problem where the gains matter the way they do on a robot: the
+# controller's model of the leg has mass errors, it runs at 500 Hz with the
+# torque held between updates and the disturbance observer as its only force
+# information, the actuators saturate, the joint measurements are noisy, the
+# foot starts off its path, and in stance it meets the paper's 0.3 N force
+# in one scenario and, in the other, terrain whose height and stiffness
+# change from one gait cycle to the next, so that the foot touches down
+# early, late, on soft and on stiff ground. With an exact model, exact force
 # and zero initial error the closed loop would track perfectly whatever the
-# gains (SPEC 10), and there would be nothing to design.
+# gains, and there would be nothing to design.
+#
+# The trade-off this problem is about: stiff in swing for accuracy,
+# compliant from touch-down on, where the ground stands up to 20 mm above
+# the desired stance path and the peak contact force is limited. A constant
+# schedule must pick one normal stiffness for both; a switched one (the
+# baseline `vic design` also searches) jumps between two sets at the desired
+# gait's touch-down and lift-off and cannot be certified; the designed
+# schedule must change smoothly enough to be certified (the conditions limit
+# how fast K may rise: C4, docs/theory.md section 8).
 #
 # Units: m, s, kg, N, N m; H in kg, D in N s/m, K in N/m, alpha in 1/s.
-name: paper leg at 500 Hz with mass errors, stance force and uneven ground
+name: paper leg at 500 Hz with mass errors, noise and terrain of changing height and stiffness
 
 # The paper's Table 1 leg (as data/paper_leg.yaml) with actuator limits:
 # 15 N m per joint, where the plant's torque saturates. Written inline so
@@ -25,8 +38,9 @@ leg:
     calf:  {length_m: 0.382, mass_kg: 0.4}
   torque_limit_Nm: [15, 15, 15]
 
-# The paper's gait (Table 1, SPEC 3, as data/paper_gait.yaml). The schedule
-# repeats every gait cycle: w = 2 pi / period_s.
+# The paper's gait (Table 1, docs/theory.md section 3, as data/paper_gait.yaml): a 0.25 s
+# swing then a 0.75 s stance. The schedule repeats every gait cycle:
+# w = 2 pi / period_s.
 gait:
   period_s: 1.0
   swing_s: 0.25
@@ -37,11 +51,18 @@ gait:
   y_m: -0.15
   stance: return
 
-# The schedules searched: H, D, K with one harmonic of the gait frequency,
-# diagonal coefficients; alpha constant. 28 decision variables (2 harmonics:
-# 46, which the same budgets search less well).
+# The schedules searched: H, D, K as Fourier series of the gait frequency
+# with 4 harmonics, diagonal coefficients; alpha constant: 9 (2 N + 1) + 1 =
+# 82 decision variables. One harmonic cannot tell a 0.25 s swing from the
+# stance (its shortest feature is half a period); 4 resolve about 1/8 of the
+# cycle. Options and their cost (each variable is one forward-mode lane of
+# the gradient, so the search's cost grows about linearly with the count):
+#   harmonics: N     9 (2N + 1) + 1 variables diagonal (N = 1: 28, 2: 46,
+#                    4: 82, 8: 154); 0 = constant gains
+#   structure: full  symmetric coefficients, 18 (2N + 1) + 1 variables
+#                    (N = 4: 163): coupling between axes, twice the cost
 family:
-  harmonics: 1
+  harmonics: 4
   structure: diagonal
 
 # The search box: the mean (constant) diagonal entries of H, D, K and alpha
@@ -61,65 +82,91 @@ eps: 1.0e-3
 design_samples: 64        # per period, for A1 and C1-C4 during the search
 trajectory_step_s: 1.0e-3 # Assumption 3 samples along the gait (as vic verify)
 
-# Limits every simulation must respect. The 14 N m torque limit keeps a
-# reserve below the 15 N m saturation; the contact force limit makes the
-# stance compliant on the stiff ground.
+# Limits every simulation must respect. The actuators saturate at 15 N m
+# (the plant's own limit, modelled), so no separate torque limit. The peak
+# contact force is set by the early touch-down on the stiff ground: the foot
+# arrives at about 1 m/s and the 50000 N/m ground stops it with about 120 N
+# whatever the gains (measured: 119 N for the start below). The limit
+# keeps the gains from making that impact worse; the pressing in stance is
+# priced by the objective's contact-force term instead.
 limits:
-  max_torque_Nm: [14, 14, 14]
-  peak_contact_force_N: 18
+  max_torque_Nm: .inf
+  peak_contact_force_N: 150
+
+# The objective (docs/theory.md section 10): the foot error in swing (all
+# axes; where the ground stands above the desired path only the height
+# above the ground counts) and in stance along the ground (x, y), as a
+# weighted RMS at the control ticks; the normal-axis error in contact is
+# not rewarded. The contact-force term prices pressing: 10 N of contact
+# force costs as much as 1 mm of error (w_c = (1 mm / 10 N)^2), so holding
+# the desired path 20 mm into the ground with K_z = 2000 N/m (about 33 N on
+# the 10000 N/m ground) costs about 3.3 mm.
+objective:
+  stance_weight: 1
+  contact_force_weight_m2_per_N2: 1.0e-8
 
 # The feasible start: a constant schedule inside Assumption 3's band
-# (lambda(M_e) = 0.13-0.53 kg along this gait), stiff and lightly damped
-# (damping ratio 0.3), within the limits.
-start: {H_kg: 0.2, D_N_s_per_m: 24, K_N_per_m: 8000, alpha_per_s: 5}
+# (lambda(M_e) = 0.13-0.53 kg along this gait), moderately stiff and damped.
+start: {H_kg: 0.2, D_N_s_per_m: 24, K_N_per_m: 800, alpha_per_s: 5}
 
-# The objective: sum over the scenarios of weight * mean |e|^2 at the
-# control ticks (reported as its square root, a weighted RMS foot error).
 scenarios:
+  # The paper's Figs. 8-11 scenario made real: 0.3 N in stance.
   - name: stance force 0.3 N
     weight: 1
     controller_model:
       mass_scale: [1.2, 0.8, 1.2]   # the controller's masses: hip +20 %, thigh -20 %, calf +20 %
     environment:
       kind: stance-force
-      stance_force_N: [0, 0, 0.3]   # the paper's Figs. 8-11
+      stance_force_N: [0, 0, 0.3]
     controller:
       rate_Hz: 500                  # zero-order hold between updates
-      force_feedback: observer      # the disturbance observer of SPEC 6
+      force_feedback: observer      # the observer of docs/theory.md section 6: no force sensor
       torque_limits: true           # saturate at the leg's 15 N m
+      noise:                        # seeded Gaussian, drawn at every control update
+        angle_rad: 1.0e-4           # encoder noise (about 0.07 mm at the foot)
+        rate_rad_per_s: 1.0e-2      # differentiated-encoder noise
     integration:
       duration_s: 1.0               # one gait cycle
       dt_s: 1.0e-4                  # validation step (the search uses search.design_dt_s)
       initial_position_error_m: [0.002, 0, -0.002]
-  - name: uneven ground
+  # Four cycles of terrain that changes under the foot: each entry holds
+  # from the middle of one swing to the middle of the next (entry 0 from
+  # t = 0, where the foot stands at the stance height: so it is the one
+  # below). Heights relative to the desired stance height z_stance = -0.482 m.
+  - name: changing terrain
     weight: 1
     controller_model:
-      mass_scale: [0.8, 1.2, 0.8]
+      mass_scale: [0.8, 1.2, 0.85]  # the other way round: the design must not fit one error
     environment:
       kind: ground
-      ground:                       # one entry per gait cycle, repeating
-        - {stiffness_N_per_m: 2000, height_m: -0.479}   # soft, 3 mm above the stance height
-        - {stiffness_N_per_m: 9000, height_m: -0.479}   # stiff
+      ground:
+        - {stiffness_N_per_m: 2000,  height_m: -0.492}   # soft, 10 mm below: late touch-down
+        - {stiffness_N_per_m: 50000, height_m: -0.467}   # stiff, 15 mm above: early touch-down
+        - {stiffness_N_per_m: 10000, height_m: -0.462}   # 20 mm above
+        - {stiffness_N_per_m: 25000, height_m: -0.477}   # 5 mm above
       damping_N_s_per_m: 20
     controller:
       rate_Hz: 500
       force_feedback: observer
       torque_limits: true
+      noise: {angle_rad: 1.0e-4, rate_rad_per_s: 1.0e-2}
+      seed: 2                       # its own noise sequence
     integration:
-      duration_s: 2.0               # one cycle on each ground
+      duration_s: 4.0               # one cycle on each ground
       dt_s: 1.0e-4
       initial_position_error_m: [0.002, 0, -0.002]
 
 search:
   seed: 1
-  global_evaluations: 100   # NLopt GN_ISRES, simulated candidates
-  local_evaluations: 200    # NLopt LN_COBYLA
-  refinement_iterations: 10 # Ceres Levenberg-Marquardt
-  design_dt_s: 1.0e-3       # the search's step: 0.4 % from dt = 1e-4 on the objective
+  gradient_evaluations: 30  # NLopt LD_SLSQP from each start, exact gradients
+  random_starts: 2          # seeded starts besides the default and the baselines
+  local_evaluations: 0      # NLopt LN_COBYLA polish afterwards (0 = none)
+  design_dt_s: 1.0e-3       # the search's step (validation uses each scenario's dt_s)
 
 acceptance:
   certifier_intervals: 64   # the certifier's own grid (then adaptive splitting)
   max_tightening_rounds: 3
 
 constant_baseline: true     # also design the best constant schedule, for comparison
+switched_baseline: true     # and the best switched one (not certifiable)
 export_rate_Hz: 500         # gain table rows: one per control tick

@@ -18,4 +18,4 @@ scenarios:
     environment: {kind: ground, ground: [{stiffness_N_per_m: 9000, height_m: -0.479}]}
     controller: {rate_Hz: 500, torque_limits: true}
     integration: {duration_s: 0.4, dt_s: 1.0e-4, initial_position_error_m: [0.002, 0, 0.002]}
-search: {global_evaluations: 20, local_evaluations: 40, refinement_iterations: 4}
+search: {gradient_evaluations: 6, random_starts: 1}

@@ -10,13 +10,13 @@
 # Frames. Go1's FR_hip frame sits on the hip roll axis (x forward, y left,
 # z up); the thigh joint is 0.08 m along -y of it (thigh_offset, mirrored
 # for a right leg), thigh and calf point along -z, the foot 0.213 m below
-# the knee. That is the chain of SPEC 1 with l1 = 0.08, l2 = l3 = 0.213 m:
+# the knee. That is the chain of docs/theory.md section 1 with l1 = 0.08, l2 = l3 = 0.213 m:
 # a right leg fits our hip link along -y as it is (a left leg would need
 # y -> -y).
 #
 # One mapping, x -> -x. Go1 bends its knee backwards: its calf joint works
 # in [-2.818, -0.888] rad, the foot ahead of the thigh line. Our inverse
-# kinematics takes the other branch, theta3 in (0, pi) (SPEC 1). Mirroring
+# kinematics takes the other branch, theta3 in (0, pi) (docs/theory.md section 1). Mirroring
 # the leg front-to-back (x -> -x) maps one onto the other, so that the
 # simulated leg takes Go1's real postures: theta1 is unchanged, Go1's
 # thigh and calf angles are -theta2 and -theta3 here, and +x here is Go1's

@@ -1,6 +1,6 @@
 # The Go1 leg stepping on compliant ground whose stiffness and height change
-# from one gait cycle to the next (the paper's motivation, SPEC 4), with what
-# makes gains matter on a real leg (SPEC 10): a 500 Hz controller with
+# from one gait cycle to the next (the paper's motivation, docs/theory.md section 4), with what
+# makes gains matter on a real leg (docs/theory.md section 10): a 500 Hz controller with
 # zero-order hold, torque limits, mass errors in the controller's model and
 # measurement noise.
 #
@@ -25,7 +25,7 @@ gait:
   y_m: -0.08          # = -l1: the foot below the thigh joint at theta1 = 0
   stance: return
 schedule:
-  # w = 2 pi / T, locked to the gait (SPEC 7). H is constant at 0.2 kg,
+  # w = 2 pi / T, locked to the gait (docs/theory.md section 7). H is constant at 0.2 kg,
   # inside lambda(M_e) = 0.125-0.373 kg of this leg over this gait
   # (Assumption 3). K is softest at lift-off (cos = 1) and stiffest in mid
   # stance (cos = -1); D follows it for a damping ratio near 0.9.

@@ -7,7 +7,7 @@
 name: "paper: free (Figs. 4-7)"
 leg: paper_leg.yaml        # paths are relative to this file
 gait: paper_gait.yaml
-schedule:                  # Table 1 (SPEC 7): H, D, K = a + b sin(pi t / 2)
+schedule:                  # Table 1 (docs/theory.md section 7): H, D, K = a + b sin(pi t / 2)
   period_s: 4              # w = pi/2 rad/s
   alpha: 2                 # 1/s
   H: {constant: [0.00025, 0.00025, 0.00025], sin: [[0.0001, 0.0001, 0.0001]]}  # kg
@@ -18,7 +18,7 @@ environment:
 controller:
   rate_Hz: 0               # continuous
   force_feedback: observer
-  observer_gain_X_s_per_kg: 0.01   # X = 0.01 I (SPEC 6)
+  observer_gain_X_s_per_kg: 0.01   # X = 0.01 I (docs/theory.md section 6)
 integration:
   duration_s: 1.0
   dt_s: 1.0e-4

@@ -1,4 +1,4 @@
-# The paper's desired foot trajectory [36], Table 1 (SPEC 3). Hip frame H:
+# The paper's desired foot trajectory [36], Table 1 (docs/theory.md section 3). Hip frame H:
 # x forward, y left, z up; m and s.
 period_s: 1.0      # T, the gait cycle
 swing_s: 0.25      # Ts, swing at the start of each cycle

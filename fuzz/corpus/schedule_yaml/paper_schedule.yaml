@@ -1,4 +1,4 @@
-# The gain schedule of the paper's Table 1 (SPEC 7), in the schedule format
+# The gain schedule of the paper's Table 1 (docs/theory.md section 7), in the schedule format
 # that `vic verify` reads and the designer writes (io/vic/io/schedule_io.h):
 #
 #   A(t) = A0 + sum_k ( Ac_k cos(k w t) + As_k sin(k w t) ),  A = H, D, K,
@@ -11,7 +11,7 @@
 # (a full symmetric matrix); `cos` and `sin` list harmonics k = 1, 2, ...
 # Check it with:  vic verify data/paper_schedule.yaml
 period_s: 4          # s; or omega_rad_per_s: 1.5707963267948966 (give one of the two)
-alpha: 2             # 1/s, the constant of the Lyapunov function (SPEC 8)
+alpha: 2             # 1/s, the constant of the Lyapunov function (docs/theory.md section 8)
 H:                   # target inertia, kg
   constant: [0.00025, 0.00025, 0.00025]
   sin:

@@ -1,0 +1,34 @@
+#pragma once
+// Reading a JSON file the program wrote (a certificate, a comparison): the
+// one place that parses the text and looks up required fields, so that every
+// reader reports a malformed file or a missing field the same way, naming the
+// file and the field.
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace vic::io {
+
+class JsonInput {
+ public:
+  /// Parses `text`, read from `file` (used in messages only). Throws
+  /// InputError(file, "", "malformed JSON: ...") if it is not JSON.
+  JsonInput(const std::string& text, std::string file);
+
+  /// The parsed document.
+  const nlohmann::json& root() const { return root_; }
+  /// The file name given to the constructor.
+  const std::string& file() const { return file_; }
+
+  /// node[key] for an object `node` at `path` ("" for the root, "checks."
+  /// for a member, with its trailing dot). Throws InputError(file, path +
+  /// key, "missing field") if node is not an object or lacks `key`.
+  const nlohmann::json& Get(const nlohmann::json& node, const char* key,
+                            const std::string& path) const;
+
+ private:
+  nlohmann::json root_;
+  std::string file_;
+};
+
+}  // namespace vic::io

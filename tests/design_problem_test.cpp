@@ -1,0 +1,77 @@
+// Tests of the design problem's validity check (designer/design_problem.h):
+// a scenario where the gains cannot matter is refused, and every message
+// names the field as the YAML key the user wrote, so that it can be found
+// in the problem file.
+
+#include "vic/designer/design_problem.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <string>
+
+#include "reduced_design_problem.h"
+#include "vic/io/design_problem_yaml.h"
+#include "vic/io/yaml_util.h"
+
+namespace vic::design {
+namespace {
+
+using vic::testing::ReducedDesignProblem;
+
+TEST(DesignProblem, RejectsAScenarioWhereGainsCannotMatter) {
+  DesignProblem p = ReducedDesignProblem();
+  sim::Scenario& s = p.scenarios[0].scenario;
+  s.controller_model = s.plant;
+  s.controller.rate_Hz = 0.0;
+  s.controller.torque_limits = false;
+  s.environment.kind = sim::EnvironmentKind::kFree;
+  s.integration.initial_position_error_m.setZero();
+  std::string why;
+  EXPECT_FALSE(p.IsValid(&why));
+  EXPECT_NE(why.find("e = 0 for every schedule"), std::string::npos) << why;
+}
+
+TEST(DesignProblem, ObjectiveMessagesNameTheYamlKey) {
+  // For each objective weight: a bad value set in code is refused with a
+  // message that starts with the section and key of the problem file, and
+  // that key is one the reader accepts under `objective`.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  struct Case {
+    const char* key;
+    std::function<void(ObjectiveWeights*)> spoil;
+  };
+  const Case cases[] = {
+      {"stance_weight", [&](ObjectiveWeights* w) { w->stance_weight = -1.0; }},
+      {"force_error_weight_m2_per_N2",
+       [&](ObjectiveWeights* w) { w->force_error_m2_per_N2 = nan; }},
+      {"contact_force_weight_m2_per_N2",
+       [&](ObjectiveWeights* w) { w->contact_force_m2_per_N2 = -1.0; }},
+      {"effort_weight_m2_per_N2m2", [&](ObjectiveWeights* w) { w->effort_m2_per_N2m2 = nan; }},
+      {"continuous_sample_interval_s",
+       [&](ObjectiveWeights* w) { w->continuous_sample_interval_s = 0.0; }},
+  };
+  for (const Case& c : cases) {
+    DesignProblem p = ReducedDesignProblem();
+    c.spoil(&p.weights);
+    std::string why;
+    EXPECT_FALSE(p.IsValid(&why)) << c.key;
+    EXPECT_EQ(why.rfind(std::string("objective.") + c.key + " = ", 0), 0u) << why;
+    const std::string text =
+        std::string(vic::testing::kReducedProblem) + "objective: {" + c.key + ": 0.5}\n";
+    EXPECT_NO_THROW(io::ReadDesignProblem(io::YamlNode::LoadString(text, "key.yaml"))) << c.key;
+  }
+}
+
+TEST(DesignProblem, CertifierIntervalsMessageNamesTheYamlKey) {
+  DesignProblem p = ReducedDesignProblem();
+  p.acceptance.certifier.initial_intervals = 0;
+  std::string why;
+  EXPECT_FALSE(p.IsValid(&why));
+  EXPECT_EQ(why.rfind("acceptance.certifier_intervals = 0", 0), 0u) << why;
+}
+
+}  // namespace
+}  // namespace vic::design

@@ -1,0 +1,74 @@
+// Tests of the design problem reader (io/design_problem_yaml.h): a bad
+// value is reported with the file and the field, and the built-in default
+// problem is data/default_design.yaml, valid and a problem where the gains
+// matter.
+
+#include "vic/io/design_problem_yaml.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "reduced_design_problem.h"
+#include "test_support.h"
+#include "vic/io/input_error.h"
+#include "vic/io/yaml_util.h"
+
+namespace vic::design {
+namespace {
+
+TEST(DesignProblem, LoaderNamesTheFieldOfABadValue) {
+  std::string text = vic::testing::kReducedProblem;
+  text.replace(text.find("H_kg: 0.2"), 9, "H_kg: -1");
+  try {
+    io::ReadDesignProblem(io::YamlNode::LoadString(text, "bad.yaml"));
+    FAIL() << "accepted a negative start H";
+  } catch (const io::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.yaml: start.H_kg"), std::string::npos) << e.what();
+  }
+  text = vic::testing::kReducedProblem;
+  text.replace(text.find("family: {harmonics: 1}"), 22, "family: {harmonic: 1}");
+  EXPECT_THROW(io::ReadDesignProblem(io::YamlNode::LoadString(text, "bad.yaml")), io::InputError);
+}
+
+TEST(DefaultDesignProblem, IsValidAndMakesGainsMatter) {
+  const DesignProblem p = io::DefaultDesignProblem();
+  std::string why;
+  EXPECT_TRUE(p.IsValid(&why)) << why;
+  ASSERT_EQ(p.scenarios.size(), 2u);
+  for (const DesignScenario& d : p.scenarios) {
+    EXPECT_GT(d.scenario.controller.rate_Hz, 0.0);
+    EXPECT_TRUE(d.scenario.controller.torque_limits);
+    EXPECT_GT(d.scenario.integration.initial_position_error_m.norm(), 0.0);
+  }
+  EXPECT_EQ(p.scenarios[0].scenario.environment.kind, sim::EnvironmentKind::kStanceForce);
+  EXPECT_EQ(p.scenarios[1].scenario.environment.kind, sim::EnvironmentKind::kGround);
+  EXPECT_NE(p.scenarios[1].scenario.environment.ground[0].stiffness_N_per_m,
+            p.scenarios[1].scenario.environment.ground[1].stiffness_N_per_m);
+  // The built-in text is the data file.
+  EXPECT_EQ(io::DefaultDesignProblemText(),
+            vic::testing::ReadText(std::string(VIC_SOURCE_DIR) + "/data/default_design.yaml"));
+}
+
+TEST(DesignProblemYaml, FuzzSeedsAreValidProblems) {
+  // The fuzzer mutates these seeds; a seed the reader refuses at its first
+  // key would leave the rest of the reader unexplored.
+  int seeds = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(
+           std::string(VIC_SOURCE_DIR) + "/fuzz/corpus/design_problem_yaml")) {
+    const std::string path = entry.path().string();
+    ++seeds;
+    try {
+      const DesignProblem p = io::LoadDesignProblemYaml(path);
+      std::string why;
+      EXPECT_TRUE(p.IsValid(&why)) << path << ": " << why;
+    } catch (const io::InputError& e) {
+      ADD_FAILURE() << e.what();
+    }
+  }
+  EXPECT_GE(seeds, 2);
+}
+
+}  // namespace
+}  // namespace vic::design
