@@ -44,8 +44,11 @@ if(VIC_BUILD_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Warnings on and clean, for every target of ours.
+# Warnings on and clean, for every target of ours. It also carries C++17 to
+# the targets that do not link vic_core (io_layering_test): clang 14's
+# default is C++14, unlike GCC's, so without it the sanitizer build fails.
 add_library(vic_warnings INTERFACE)
+target_compile_features(vic_warnings INTERFACE cxx_std_17)
 target_compile_options(vic_warnings INTERFACE -Wall -Wextra -Wpedantic)
 if(VIC_WERROR)
   target_compile_options(vic_warnings INTERFACE -Werror)
