@@ -611,7 +611,7 @@ TEST(Preconditions, ScheduleFamilyRejectsInvalidOptionsBoundsOrFrequency) {
 }
 
 TEST(Preconditions, DesignConstraintsRejectAnInvalidProblemOrAProfileOfAnotherGait) {
-  const DesignProblem p = ReducedProblem();
+  const DesignProblem p = ReducedDesignProblem();
   const TrajectoryProfile profile = Profile(p);
   const ScheduleFamily f(p.family, p.bounds, p.omega_rad_per_s());
   EXPECT_NO_THROW(DesignConstraints(p, f, profile, 16, ExtraMargins{}));
@@ -646,7 +646,7 @@ TEST(Preconditions, DesignConstraintsRejectAnInvalidProblemOrAProfileOfAnotherGa
 }
 
 TEST(Preconditions, TrackingObjectiveRejectsAnInvalidProblemStepOrPool) {
-  const DesignProblem p = ReducedProblem();
+  const DesignProblem p = ReducedDesignProblem();
   ThreadPool pool(1);
   EXPECT_NO_THROW(TrackingObjective(p, 1e-3, &pool));
   DesignProblem bad = p;
