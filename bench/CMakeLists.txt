@@ -7,4 +7,6 @@ add_executable(vic_bench
   designer_bench.cpp
   exact_bench.cpp
 )
+# tests/random_schedule.h: the random schedules the tests use too.
+target_include_directories(vic_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(vic_bench PRIVATE vic_core vic_sim vic_designer vic_io Ceres::ceres benchmark::benchmark benchmark::benchmark_main vic_warnings)

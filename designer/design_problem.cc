@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "vic/format_number.h"
+#include "vic/gain_table.h"
 #include "vic/limits.h"
 
 namespace vic::design {
@@ -66,10 +67,16 @@ bool SearchOptions::IsValid(std::string* error) const {
     if (error) *error = "search." + m;
     return false;
   };
-  if (gradient_evaluations < 0) return fail("gradient_evaluations must be >= 0");
-  if (random_starts < 0) return fail("random_starts must be >= 0");
-  if (local_evaluations < 0) return fail("local_evaluations must be >= 0");
-  if (threads < 0) return fail("threads must be >= 0 (0 = all cores)");
+  auto count = [&](const char* field, int v, int max, const char* note) {
+    return v >= 0 && v <= max ? true
+                              : fail(std::string(field) + " = " + std::to_string(v) +
+                                     ", expected 0 to " + std::to_string(max) + note);
+  };
+  if (!count("gradient_evaluations", gradient_evaluations, kMaxGradientEvaluations, "") ||
+      !count("random_starts", random_starts, kMaxRandomStarts, "") ||
+      !count("local_evaluations", local_evaluations, kMaxLocalEvaluations, "") ||
+      !count("threads", threads, kMaxThreads, " (0 = all cores)"))
+    return false;
   if (!(std::isfinite(design_dt_s) && design_dt_s >= 0.0))
     return fail("design_dt_s = " + FormatNumber(design_dt_s) +
                 ", expected >= 0 s (0 = each scenario's dt)");
@@ -88,9 +95,9 @@ bool DesignProblem::IsValid(std::string* error) const {
   std::string why;
   if (!leg.IsValid(&why)) return fail("leg: " + why);
   if (!gait.IsValid(&why)) return fail("gait: " + why);
-  if (family.harmonics < 0 || family.harmonics > 8)
+  if (family.harmonics < 0 || family.harmonics > kMaxFamilyHarmonics)
     return fail("family.harmonics = " + std::to_string(family.harmonics) +
-                ", expected 0 (constant) to 8");
+                ", expected 0 (constant) to " + std::to_string(kMaxFamilyHarmonics));
   if (!CheckRange(bounds.H_kg, "H_kg", "kg", error)) return false;
   if (!CheckRange(bounds.D_N_s_per_m, "D_N_s_per_m", "N s/m", error)) return false;
   if (!CheckRange(bounds.K_N_per_m, "K_N_per_m", "N/m", error)) return false;
@@ -107,8 +114,9 @@ bool DesignProblem::IsValid(std::string* error) const {
     return fail(
         "conditions: only 'rederived' can be designed for; the paper's C4p is a total "
         "time derivative and fails for every periodic schedule (docs/theory.md section 8)");
-  if (design_samples < 8 || design_samples > 100000)
-    return fail("design_samples = " + std::to_string(design_samples) + ", expected 8 to 100000");
+  if (design_samples < 8 || design_samples > kMaxDesignSamples)
+    return fail("design_samples = " + std::to_string(design_samples) + ", expected 8 to " +
+                std::to_string(kMaxDesignSamples));
   if (!(std::isfinite(trajectory_step_s) && trajectory_step_s > 0.0 &&
         trajectory_step_s <= gait.period_s))
     return fail("trajectory_step_s = " + FormatNumber(trajectory_step_s) +
@@ -182,15 +190,13 @@ bool DesignProblem::IsValid(std::string* error) const {
   CertifierOptions certifier = acceptance.certifier;
   certifier.eps = eps;
   if (!certifier.IsValid(&why)) return fail("acceptance.certifier: " + why);
-  if (acceptance.max_tightening_rounds < 0 || acceptance.max_tightening_rounds > 10)
-    return fail("acceptance.max_tightening_rounds = " +
-                std::to_string(acceptance.max_tightening_rounds) + ", expected 0 to 10");
-  if (!(std::isfinite(export_rate_Hz) && export_rate_Hz > 0.0))
-    return fail("export_rate_Hz = " + FormatNumber(export_rate_Hz) + ", expected > 0 Hz");
-  const double rows = export_rate_Hz * gait.period_s;
-  if (std::abs(rows - std::round(rows)) > 1e-6 * rows || std::round(rows) < 2)
-    return fail("export_rate_Hz = " + FormatNumber(export_rate_Hz) + ": rate * gait period (" +
-                FormatNumber(gait.period_s) + " s) must be a whole number of rows >= 2");
+  if (acceptance.max_tightening_rounds < 0 ||
+      acceptance.max_tightening_rounds > kMaxTighteningRounds)
+    return fail(
+        "acceptance.max_tightening_rounds = " + std::to_string(acceptance.max_tightening_rounds) +
+        ", expected 0 to " + std::to_string(kMaxTighteningRounds));
+  if (GainTableRowCount(export_rate_Hz, gait.period_s, &why) == 0)
+    return fail("export_rate_Hz: " + why);
   return true;
 }
 

@@ -5,6 +5,7 @@
 #include <map>
 #include <sstream>
 
+#include "vic/gain_table.h"
 #include "vic/io/input_error.h"
 #include "vic/io/leg_yaml.h"
 #include "vic/io/scenario_yaml.h"
@@ -94,11 +95,12 @@ void ReadSearch(const YamlNode& node, design::SearchOptions* o) {
                   "design_dt_s", "max_seconds"});
   if (const auto v = node.Optional("seed")) o->seed = v->Unsigned();
   if (const auto v = node.Optional("gradient_evaluations"))
-    o->gradient_evaluations = ReadCount(*v, 100000);
-  if (const auto v = node.Optional("random_starts")) o->random_starts = ReadCount(*v, 1000);
+    o->gradient_evaluations = ReadCount(*v, design::kMaxGradientEvaluations);
+  if (const auto v = node.Optional("random_starts"))
+    o->random_starts = ReadCount(*v, design::kMaxRandomStarts);
   if (const auto v = node.Optional("local_evaluations"))
-    o->local_evaluations = ReadCount(*v, 1000000);
-  if (const auto v = node.Optional("threads")) o->threads = ReadCount(*v, 1024);
+    o->local_evaluations = ReadCount(*v, design::kMaxLocalEvaluations);
+  if (const auto v = node.Optional("threads")) o->threads = ReadCount(*v, design::kMaxThreads);
   if (const auto v = node.Optional("design_dt_s")) o->design_dt_s = v->NonNegative("s");
   if (const auto v = node.Optional("max_seconds")) o->max_seconds = v->NonNegative("s");
 }
@@ -110,7 +112,7 @@ void ReadAcceptance(const YamlNode& node, design::AcceptanceOptions* a) {
     if (a->certifier.initial_intervals < 1) v->Fail("expected at least 1 interval");
   }
   if (const auto v = node.Optional("max_tightening_rounds"))
-    a->max_tightening_rounds = ReadCount(*v, 10);
+    a->max_tightening_rounds = ReadCount(*v, design::kMaxTighteningRounds);
 }
 
 // A design scenario is a scenario file's fields without leg, gait and
@@ -154,7 +156,8 @@ DesignProblem ReadDesignProblem(const YamlNode& root) {
   p.gait = ReadGaitPart(root.Required("gait"));
   if (const auto f = root.Optional("family")) {
     f->CheckKeys({"harmonics", "structure"});
-    if (const auto h = f->Optional("harmonics")) p.family.harmonics = ReadCount(*h, 8);
+    if (const auto h = f->Optional("harmonics"))
+      p.family.harmonics = ReadCount(*h, design::kMaxFamilyHarmonics);
     if (const auto s = f->Optional("structure")) {
       p.family.structure = s->OneOf({"diagonal", "full"}) == "full"
                                ? design::MatrixStructure::kFull
@@ -168,12 +171,12 @@ DesignProblem ReadDesignProblem(const YamlNode& root) {
     if (set != "rederived") {
       v->Fail(
           "only 'rederived' can be designed for: the paper's C4p is a total time derivative "
-          "and fails somewhere in every period of every periodic schedule (docs/theory.md section "
-          "8)");
+          "and fails somewhere in every period of every periodic schedule "
+          "(docs/theory.md section 8)");
     }
   }
   if (const auto v = root.Optional("design_samples")) {
-    p.design_samples = ReadCount(*v, 100000);
+    p.design_samples = ReadCount(*v, design::kMaxDesignSamples);
     if (p.design_samples < 8) v->Fail("expected at least 8 samples per period");
   }
   if (const auto v = root.Optional("trajectory_step_s")) p.trajectory_step_s = v->Positive("s");
@@ -212,13 +215,8 @@ DesignProblem ReadDesignProblem(const YamlNode& root) {
   if (const auto v = root.Optional("export_rate_Hz")) {
     p.export_rate_Hz = v->Positive("Hz");
     // A designed schedule has the gait's period: rate x period rows.
-    const double rows = p.export_rate_Hz * p.gait.period_s;
-    if (rows > static_cast<double>(limits::kMaxGainTableRows)) {
-      v->Fail("export_rate_Hz = " + FormatYamlNumber(p.export_rate_Hz) + " Hz over the " +
-              FormatYamlNumber(p.gait.period_s) + " s period is " + FormatYamlNumber(rows) +
-              " rows, beyond the limit of " + std::to_string(limits::kMaxGainTableRows) +
-              " rows of a gain table (src/vic/limits.h)");
-    }
+    std::string why;
+    if (GainTableRowCount(p.export_rate_Hz, p.gait.period_s, &why) == 0) v->Fail(why);
   }
   if (p.name == "design" && !root.file().empty()) p.name = root.file();
   std::string why;

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "vic/format_number.h"
+#include "vic/gain_table.h"
 #include "vic/io/input_error.h"
 #include "vic/io/schedule_io.h"
 #include "vic/io/sha256.h"
@@ -15,23 +16,10 @@ namespace vic::io {
 const char* const kGainTableMatrixField[3] = {"H_kg", "D_N_s_per_m", "K_N_per_m"};
 
 int GainTableRows(const ImpedanceSchedule& s, double rate_Hz) {
-  if (!(std::isfinite(rate_Hz) && rate_Hz > 0.0))
-    throw InputError("", "--rate", "expected a rate > 0 in Hz, got " + FormatExact(rate_Hz));
-  const double rows = rate_Hz * s.period_s();
-  if (rows > static_cast<double>(limits::kMaxGainTableRows)) {
-    throw InputError("", "--rate",
-                     FormatExact(rate_Hz) + " Hz * " + FormatExact(s.period_s()) +
-                         " s = " + FormatNumber(rows, "%.6g") + " rows, beyond the limit of " +
-                         std::to_string(limits::kMaxGainTableRows) +
-                         " rows of a gain table (src/vic/limits.h); lower the rate");
-  }
-  const double rounded = std::round(rows);
-  if (std::abs(rows - rounded) > 1e-6 * rows || rounded < 2) {
-    throw InputError("", "--rate",
-                     "rate * period must be a whole number of rows >= 2: " + FormatExact(rate_Hz) +
-                         " Hz * " + FormatExact(s.period_s()) + " s = " + FormatExact(rows));
-  }
-  return static_cast<int>(rounded);
+  std::string why;
+  const int rows = GainTableRowCount(rate_Hz, s.period_s(), &why);
+  if (rows == 0) throw InputError("", "--rate", why);
+  return rows;
 }
 
 std::string ExportStatusLine(bool certified) {

@@ -17,6 +17,7 @@
 #include <string>
 
 #include "certifier_test_support.h"
+#include "random_schedule.h"
 #include "vic/gait.h"
 #include "vic/leg_model.h"
 #include "vic/limits.h"
@@ -310,24 +311,10 @@ TEST(Certifier, AgreesWithDenseBruteForceSampling) {
   for (int trial = 0; trial < 40; ++trial) {
     ImpedanceSchedule s = BaseSchedule(2.0 * M_PI / (0.5 + 0.05 * trial));
     const int N = 1 + trial % 5;
-    auto coeff = [&](double scale) {
-      Matrix3d A;
-      for (int i = 0; i < 3; ++i) {
-        for (int j = i; j < 3; ++j) A(i, j) = A(j, i) = scale * u(rng) * (i == j ? 1.0 : 0.3);
-      }
-      return A;
-    };
-    s.H.constant += coeff(0.05);
-    s.D.constant += coeff(4.0);
-    s.K.constant += coeff(80.0);
-    for (int k = 0; k < N; ++k) {
-      s.H.cos_coeff.push_back(coeff(0.1 / (k + 1)));
-      s.H.sin_coeff.push_back(coeff(0.1 / (k + 1)));
-      s.D.cos_coeff.push_back(coeff(8.0 / (k + 1)));
-      s.D.sin_coeff.push_back(coeff(8.0 / (k + 1)));
-      s.K.cos_coeff.push_back(coeff(150.0 / (k + 1)));
-      s.K.sin_coeff.push_back(coeff(150.0 / (k + 1)));
-    }
+    s.H.constant += testing::RandomCoefficient(&rng, 0.05, 0.3);
+    s.D.constant += testing::RandomCoefficient(&rng, 4.0, 0.3);
+    s.K.constant += testing::RandomCoefficient(&rng, 80.0, 0.3);
+    testing::AddRandomHarmonics(&rng, N, Vector3d(0.1, 8.0, 150.0), 0.3, 1, &s);
     s.alpha = 1.0 + 0.1 * trial;
     for (ConditionId id : {ConditionId::kA1K, ConditionId::kC2, ConditionId::kC3, ConditionId::kC4,
                            ConditionId::kC4p}) {

@@ -14,6 +14,7 @@
 
 #include "reduced_design_problem.h"
 #include "vic/io/design_problem_yaml.h"
+#include "vic/io/input_error.h"
 #include "vic/io/yaml_util.h"
 
 namespace vic::design {
@@ -71,6 +72,56 @@ TEST(DesignProblem, CertifierIntervalsMessageNamesTheYamlKey) {
   std::string why;
   EXPECT_FALSE(p.IsValid(&why));
   EXPECT_EQ(why.rfind("acceptance.certifier_intervals = 0", 0), 0u) << why;
+}
+
+TEST(DesignProblem, ExportRateMustGiveAWholeNumberOfRows) {
+  // The rule of the gain-table export (GainTableRowCount), named at the key.
+  DesignProblem p = ReducedDesignProblem();
+  p.export_rate_Hz = 333.3;
+  std::string why;
+  EXPECT_FALSE(p.IsValid(&why));
+  EXPECT_EQ(why.rfind("export_rate_Hz: ", 0), 0u) << why;
+  EXPECT_NE(why.find("whole number"), std::string::npos) << why;
+  p.export_rate_Hz = 250.0;
+  EXPECT_TRUE(p.IsValid(&why)) << why;
+}
+
+TEST(DesignProblem, CountsBeyondTheirLimitsAreRefusedByTheLibraryAndTheReader) {
+  // The library owns each cap; the reader reports the same one at its key.
+  struct Case {
+    const char* yaml;  // appended to the reduced problem (its search key is replaced)
+    const char* field;
+    std::function<void(DesignProblem*)> spoil;
+  };
+  const Case cases[] = {
+      {"search: {random_starts: 1001}\n", "random_starts",
+       [](DesignProblem* p) { p->search.random_starts = kMaxRandomStarts + 1; }},
+      {"search: {threads: 1025}\n", "threads",
+       [](DesignProblem* p) { p->search.threads = kMaxThreads + 1; }},
+      {"search: {gradient_evaluations: 100001}\n", "gradient_evaluations",
+       [](DesignProblem* p) { p->search.gradient_evaluations = kMaxGradientEvaluations + 1; }},
+      {"search: {local_evaluations: 1000001}\n", "local_evaluations",
+       [](DesignProblem* p) { p->search.local_evaluations = kMaxLocalEvaluations + 1; }},
+      {"search: {}\nacceptance: {max_tightening_rounds: 11}\n", "max_tightening_rounds",
+       [](DesignProblem* p) { p->acceptance.max_tightening_rounds = kMaxTighteningRounds + 1; }},
+      {"search: {}\ndesign_samples: 100001\n", "design_samples",
+       [](DesignProblem* p) { p->design_samples = kMaxDesignSamples + 1; }},
+  };
+  std::string text = vic::testing::kReducedProblem;
+  text = text.substr(0, text.find("search:"));
+  for (const Case& c : cases) {
+    DesignProblem p = ReducedDesignProblem();
+    c.spoil(&p);
+    std::string why;
+    EXPECT_FALSE(p.IsValid(&why)) << c.field;
+    EXPECT_NE(why.find(c.field), std::string::npos) << why;
+    try {
+      io::ReadDesignProblem(io::YamlNode::LoadString(text + c.yaml, "caps.yaml"));
+      ADD_FAILURE() << c.yaml << " was accepted";
+    } catch (const io::InputError& e) {
+      EXPECT_NE(e.field().find(c.field), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

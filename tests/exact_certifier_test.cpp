@@ -17,6 +17,7 @@
 #include <string>
 
 #include "certifier_test_support.h"
+#include "random_schedule.h"
 #include "vic/certifier.h"
 #include "vic/schedule.h"
 #include "vic/stability_conditions.h"
@@ -277,30 +278,13 @@ TEST(ExactCertifier, ConditionIdenticallyOnItsLevel) {
 // A random schedule around BaseSchedule: N harmonics of decreasing size,
 // diagonal or full coefficients, alpha in [1, 5], period in [0.5, 2.5] s.
 ImpedanceSchedule RandomSchedule(std::mt19937* rng, int N, bool diagonal) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.0, 1.0);
+  std::uniform_real_distribution<double> pos(0.0, 1.0);
   ImpedanceSchedule s = BaseSchedule(2.0 * M_PI / (0.5 + 2.0 * pos(*rng)));
-  auto coeff = [&](double scale) {
-    Matrix3d A = Matrix3d::Zero();
-    for (int i = 0; i < 3; ++i) {
-      for (int j = i; j < 3; ++j) {
-        if (diagonal && i != j) continue;
-        A(i, j) = A(j, i) = scale * u(*rng) * (i == j ? 1.0 : 0.3);
-      }
-    }
-    return A;
-  };
-  s.H.constant += coeff(0.05);
-  s.D.constant += coeff(4.0);
-  s.K.constant += coeff(80.0);
-  for (int k = 0; k < N; ++k) {
-    const double decay = 1.0 / ((k + 1) * (k + 1));
-    s.H.cos_coeff.push_back(coeff(0.05 * decay));
-    s.H.sin_coeff.push_back(coeff(0.05 * decay));
-    s.D.cos_coeff.push_back(coeff(4.0 * decay));
-    s.D.sin_coeff.push_back(coeff(4.0 * decay));
-    s.K.cos_coeff.push_back(coeff(100.0 * decay));
-    s.K.sin_coeff.push_back(coeff(100.0 * decay));
-  }
+  const double off_diagonal = diagonal ? 0.0 : 0.3;
+  s.H.constant += testing::RandomCoefficient(rng, 0.05, off_diagonal);
+  s.D.constant += testing::RandomCoefficient(rng, 4.0, off_diagonal);
+  s.K.constant += testing::RandomCoefficient(rng, 80.0, off_diagonal);
+  testing::AddRandomHarmonics(rng, N, Vector3d(0.05, 4.0, 100.0), off_diagonal, 2, &s);
   s.alpha = 1.0 + 4.0 * pos(*rng);
   return s;
 }

@@ -12,6 +12,8 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "test_support.h"
 #include "vic/certifier.h"
@@ -239,6 +241,25 @@ TEST(GainTable, FitHarmonicsAndRowsBeyondTheLimitsAreRefused) {
   }
   EXPECT_FALSE(t.IsValid(&why));
   EXPECT_NE(why.find("limit"), std::string::npos) << why;
+}
+
+TEST(GainTableRowCount, IsRateTimesPeriodWholeAndWithinTheLimit) {
+  std::string why;
+  EXPECT_EQ(GainTableRowCount(500.0, 1.0, &why), 500) << why;
+  EXPECT_EQ(GainTableRowCount(400.0, 0.8, &why), 320) << why;
+  EXPECT_EQ(GainTableRowCount(limits::kMaxGainTableRows, 1.0, &why), limits::kMaxGainTableRows);
+  for (const auto& [rate_Hz, words] : std::vector<std::pair<double, std::string>>{
+           {333.3, "whole number"},
+           {1.5, "whole number of rows >= 2"},
+           {0.0, "rate > 0"},
+           {-5.0, "rate > 0"},
+           {std::nan(""), "rate > 0"},
+           {limits::kMaxGainTableRows + 1.0, "beyond the limit"},
+           {1e300, "beyond the limit"}}) {
+    why.clear();
+    EXPECT_EQ(GainTableRowCount(rate_Hz, 1.0, &why), 0) << rate_Hz;
+    EXPECT_NE(why.find(words), std::string::npos) << rate_Hz << ": " << why;
+  }
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "io_test_support.h"
 #include "test_support.h"
 #include "vic/io/input_error.h"
 #include "vic/sim/scenario.h"
@@ -21,39 +22,11 @@ namespace vic::io {
 namespace {
 
 using vic::testing::ReadText;
+using vic::testing::SyntheticResult;
 using vic::testing::TempDir;
 using vic::testing::WriteText;
 
 const std::string kHostileName = "a_b^c{d}@\"e'\\";
-
-// `n` samples 1 ms apart; errors of `error_m` (m) per axis, growing
-// linearly; a run that stopped when !ok, after a blow-up of the torques in
-// its last sample.
-sim::SimulationResult SyntheticResult(int n, bool ok, double error_m = 1e-4) {
-  sim::SimulationResult r;
-  r.ok = ok;
-  if (!ok) {
-    r.failure = "joint speed 250 rad/s above the limit";
-    r.failure_time_s = 1e-3 * n;
-  }
-  for (int i = 0; i < n; ++i) {
-    sim::Sample s;
-    s.t_s = 1e-3 * i;
-    s.desired_foot_m = Vector3d(0.1 * i, -0.15, -0.482);
-    s.error_m = error_m * Vector3d(1, 0.5, -2) * i / n;
-    s.foot_m = s.desired_foot_m + s.error_m;
-    s.theta_rad = Vector3d(0.01, 0.5, 1.0) * i;
-    s.thetad_rad_per_s = Vector3d(1, 2, 3);
-    s.tau_Nm = Vector3d(-1, 0.5, 2) * std::sin(0.3 * i);
-    if (!ok && i == n - 1) s.tau_Nm *= 1e4;
-    s.force_N = Vector3d(0, 0, 0.3);
-    s.force_hat_N = Vector3d(0, 0, 0.29);
-    s.lyapunov_V = 1e-6 * i * i;
-    s.swing = i < n / 4;
-    r.samples.push_back(s);
-  }
-  return r;
-}
 
 sim::Scenario HostileScenario() {
   sim::Scenario s = sim::PaperScenario(false);

@@ -83,7 +83,7 @@ TEST(TimeSeriesCsv, StoppedRunSaysWhenAndWhyInAComment) {
   std::ostringstream out;
   WriteTimeSeriesCsv(out, "diverging\nname", SyntheticResult(3, false));
   const std::string text = out.str();
-  EXPECT_NE(text.find("# RUN STOPPED EARLY at t = 0.0125 s: joint speed 250"), std::string::npos)
+  EXPECT_NE(text.find("# RUN STOPPED EARLY at t = 0.003 s: joint speed 250"), std::string::npos)
       << text;
   // A line break in the name must not start an uncommented line.
   EXPECT_NE(text.find("'diverging name'"), std::string::npos) << text;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "vic/format_number.h"
 #include "vic/limits.h"
 #include "vic/numerics.h"
 
@@ -227,6 +228,26 @@ bool FitGainTable(const GainTable& table, const GainTableFitOptions& options, Ga
   }
   *out = std::move(fit);
   return true;
+}
+
+int GainTableRowCount(double rate_Hz, double period_s, std::string* error) {
+  auto fail = [&](const std::string& m) {
+    if (error) *error = m;
+    return 0;
+  };
+  if (!(std::isfinite(rate_Hz) && rate_Hz > 0.0))
+    return fail("expected a rate > 0 in Hz, got " + FormatExact(rate_Hz));
+  const double rows = rate_Hz * period_s;
+  const std::string product = FormatExact(rate_Hz) + " Hz * " + FormatExact(period_s) + " s = ";
+  if (!(rows <= static_cast<double>(limits::kMaxGainTableRows)))
+    return fail(product + FormatNumber(rows) + " rows, beyond the limit of " +
+                std::to_string(limits::kMaxGainTableRows) +
+                " rows of a gain table (src/vic/limits.h); lower the rate");
+  const double rounded = std::round(rows);
+  if (std::abs(rows - rounded) > 1e-6 * rows || rounded < 2)
+    return fail("rate * period must be a whole number of rows >= 2: " + product +
+                FormatExact(rows));
+  return static_cast<int>(rounded);
 }
 
 }  // namespace vic

@@ -72,4 +72,12 @@ struct GainTableFit {
 bool FitGainTable(const GainTable& table, const GainTableFitOptions& options, GainTableFit* out,
                   std::string* error);
 
+/// The rows of a gain table sampled at `rate_Hz` (Hz) over one period
+/// `period_s` (s), row k at t = k / rate: rate * period, which must be a
+/// whole number (to 1e-6 relative) of at least 2 and at most
+/// limits::kMaxGainTableRows. The one place these rules are written (the
+/// export, the design problem and its reader use it). Returns 0, with the
+/// reason in `error` (when not null), for a rate or count outside them.
+int GainTableRowCount(double rate_Hz, double period_s, std::string* error);
+
 }  // namespace vic

@@ -34,6 +34,17 @@
 
 namespace vic::design {
 
+/// Upper limits of the design problem's counts: DesignProblem::IsValid and
+/// SearchOptions::IsValid check them, and the YAML reader reports them at
+/// the field. Beyond them a design would run for days, not fail.
+inline constexpr int kMaxFamilyHarmonics = 8;           ///< family.harmonics
+inline constexpr int kMaxDesignSamples = 100000;        ///< design_samples per period
+inline constexpr int kMaxTighteningRounds = 10;         ///< acceptance.max_tightening_rounds
+inline constexpr int kMaxGradientEvaluations = 100000;  ///< search.gradient_evaluations
+inline constexpr int kMaxRandomStarts = 1000;           ///< search.random_starts
+inline constexpr int kMaxLocalEvaluations = 1000000;    ///< search.local_evaluations
+inline constexpr int kMaxThreads = 1024;                ///< search.threads
+
 /// Shape of every coefficient matrix of H, D and K.
 enum class MatrixStructure {
   kDiagonal,  ///< 3 entries per coefficient (the common case)
