@@ -1,5 +1,8 @@
 #include "vic/designer/schedule_family.h"
 
+#include <cmath>
+
+#include "vic/check.h"
 #include "vic/format_number.h"
 
 namespace vic::design {
@@ -14,6 +17,10 @@ const char* const kUnit[3] = {"kg", "N s/m", "N/m"};
 ScheduleFamily::ScheduleFamily(const ScheduleFamilyOptions& options, const DesignBounds& bounds,
                                double omega_rad_per_s)
     : options_(options), bounds_(bounds), omega_(omega_rad_per_s) {
+  std::string why;
+  VIC_THROW_UNLESS(IsValidFamily(options, bounds, &why), why);
+  VIC_THROW_UNLESS(std::isfinite(omega_rad_per_s) && omega_rad_per_s > 0.0,
+                   "omega_rad_per_s = " << omega_rad_per_s << ", expected finite and > 0");
   range_[0] = bounds.H_kg;
   range_[1] = bounds.D_N_s_per_m;
   range_[2] = bounds.K_N_per_m;
