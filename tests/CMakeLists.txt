@@ -31,6 +31,13 @@ vic_add_test(verify_test vic_core)
 # sim/
 vic_add_test(simulator_test vic_sim Ceres::ceres)
 # designer/
+# designer/: one file per module; designer_test_support.h holds the shared helpers
+vic_add_test(schedule_family_test vic_designer vic_io Ceres::ceres)
+vic_add_test(design_constraints_test vic_designer vic_io Ceres::ceres)
+vic_add_test(thread_pool_test vic_designer)
+vic_add_test(objective_test vic_designer vic_io Ceres::ceres)
+vic_add_test(search_test vic_designer vic_io Ceres::ceres)
+vic_add_test(acceptance_test vic_designer vic_io Ceres::ceres)
 vic_add_test(designer_test vic_designer vic_io Ceres::ceres)
 vic_add_test(design_problem_test vic_designer vic_io)
 vic_add_test(design_plots_test vic_io vic_designer vic_core)

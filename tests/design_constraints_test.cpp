@@ -1,0 +1,199 @@
+// Tests of the design constraints (designer/design_constraints.h): the
+// cheap constraints equal the condition margins at the samples, their Jet
+// evaluation and Jacobian match finite differences, Describe names the
+// violated condition, every condition has its own extra margin, and the
+// constructor enforces its preconditions.
+
+#include "vic/designer/design_constraints.h"
+
+#include <ceres/jet.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "designer_test_support.h"
+#include "vic/designer/autodiff.h"
+#include "vic/designer/schedule_family.h"
+
+namespace vic::design {
+namespace {
+
+using vic::testing::ExpectInvalidArgument;
+using vic::testing::Profile;
+using vic::testing::RandomPoint;
+using vic::testing::ReducedDesignProblem;
+using Jet = ceres::Jet<double, kJacobianLanes>;
+
+TEST(DesignConstraints, EqualTheConditionMarginsAtTheSamples) {
+  const DesignProblem p = ReducedDesignProblem();
+  const TrajectoryProfile profile = Profile(p);
+  const ScheduleFamily f(p.family, p.bounds, p.omega_rad_per_s());
+  const int samples = 16;
+  const DesignConstraints c(p, f, profile, samples, ExtraMargins{}, 4);
+  std::mt19937 rng(11);
+  const ImpedanceSchedule s = f.Decode(RandomPoint(f, &rng));
+  std::vector<double> g(c.size());
+  c.Evaluate(s, g.data());
+  // Recompute each constraint from the library's own margins (SPEC 8).
+  for (int i = 0; i < c.size(); ++i) {
+    const ConstraintInfo& info = c.info()[i];
+    double worst = -1e300;
+    if (IsScheduleCondition(info.id)) {
+      for (int j = 0; j < samples; ++j) {
+        const double t = j / static_cast<double>(samples);
+        if (t < info.begin_s - 1e-12 || t >= info.end_s - 1e-12) continue;
+        ScheduleState<double> state;
+        EvaluateScheduleState(s, t, &state);
+        worst = std::max(worst, -ConditionMargin(info.id, state, s.alpha, p.eps) / info.scale);
+      }
+    } else {
+      for (int j = 0; j < profile.samples(); ++j) {
+        const double t = profile.step_s * j;
+        if (t < info.begin_s - 1e-12 || t >= info.end_s - 1e-12) continue;
+        double lower, upper;
+        Assumption3Margins(s.H.Evaluate(s.omega_rad_per_s, t), profile.me_min_kg[j],
+                           profile.me_max_kg[j], p.eps, &lower, &upper);
+        worst = std::max(worst, -(info.id == ConditionId::kA3Lower ? lower : upper) / info.scale);
+      }
+    }
+    // The soft minimum is below the worst margin (g above the worst
+    // sample's), by at most log(samples of the run) / sharpness.
+    const double run_samples =
+        IsScheduleCondition(info.id) ? samples / 4.0 : profile.samples() / 4.0;
+    EXPECT_GE(g[i], worst - 1e-12) << ConditionName(info.id) << " run " << i;
+    EXPECT_LE(g[i], worst + std::log(run_samples) / kSoftMinSharpness + 1e-12)
+        << ConditionName(info.id) << " run " << i;
+  }
+}
+
+TEST(DesignConstraints, JetEvaluationMatchesDoubleAndFiniteDifferences) {
+  const DesignProblem p = ReducedDesignProblem();
+  const TrajectoryProfile profile = Profile(p);
+  const ScheduleFamily f(p.family, p.bounds, p.omega_rad_per_s());
+  const DesignConstraints c(p, f, profile, 32, ExtraMargins{});
+  std::mt19937 rng(5);
+  const std::vector<double> x = RandomPoint(f, &rng);
+  std::vector<double> g(c.size());
+  c.Evaluate(x.data(), g.data());
+  const int j = 13;  // a harmonic of D
+  std::vector<Jet> xj(f.size());
+  for (int i = 0; i < f.size(); ++i) xj[i] = Jet(x[i]);
+  xj[j].v[0] = 1.0;
+  std::vector<Jet> gj(c.size());
+  c.Evaluate<Jet>(f.Decode<Jet>(xj.data()), gj.data());
+  const double h = 1e-7;
+  std::vector<double> xp = x, xm = x, gp(c.size()), gm(c.size());
+  xp[j] += h;
+  xm[j] -= h;
+  c.Evaluate(xp.data(), gp.data());
+  c.Evaluate(xm.data(), gm.data());
+  for (int i = 0; i < c.size(); ++i) {
+    EXPECT_DOUBLE_EQ(gj[i].a, g[i]);
+    // The worst sample of a run can switch within +-h: then the difference
+    // is not the derivative of either; skip those.
+    const double fd = (gp[i] - gm[i]) / (2 * h);
+    const double one_sided = (gp[i] - g[i]) / h;
+    if (std::abs(fd - one_sided) > 1e-3 * std::max(1.0, std::abs(fd))) continue;
+    EXPECT_NEAR(gj[i].v[0], fd, 1e-5 * std::max(1.0, std::abs(fd))) << i;
+  }
+}
+
+TEST(DesignConstraints, DescribeNamesTheViolatedConditionAndWhen) {
+  const DesignProblem p = ReducedDesignProblem();
+  const TrajectoryProfile profile = Profile(p);
+  const ScheduleFamily f(p.family, p.bounds, p.omega_rad_per_s());
+  const DesignConstraints c(p, f, profile, 32, ExtraMargins{});
+  // H far below lambda_min(M_e) = 0.13 kg: Assumption 3 fails everywhere.
+  const ImpedanceSchedule s =
+      ConstantSchedule(0.06 * Matrix3d::Identity(), 30 * Matrix3d::Identity(),
+                       600 * Matrix3d::Identity(), 5, p.omega_rad_per_s());
+  std::vector<double> g(c.size());
+  c.Evaluate(s, g.data());
+  const std::vector<std::string> lines = c.Describe(g.data(), 0.0);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0].rfind("A3.lower", 0), 0u) << lines[0];
+  EXPECT_NE(lines[0].find("8 of 8"), std::string::npos) << lines[0];
+}
+
+TEST(DesignConstraints, JacobianMatchesCentralDifferences) {
+  const DesignProblem p = ReducedDesignProblem();
+  const TrajectoryProfile profile = Profile(p);
+  const ScheduleFamily f({2, MatrixStructure::kFull}, p.bounds, p.omega_rad_per_s());
+  const DesignConstraints c(p, f, profile, 32, ExtraMargins{});
+  std::mt19937 rng(23);
+  std::vector<double> x = RandomPoint(f, &rng);
+  const int n = f.size(), m = c.size();
+  std::vector<double> g(m), jac(static_cast<std::size_t>(m) * n);
+  c.Evaluate(x.data(), g.data(), jac.data());
+  const double h = 1e-6;
+  for (int j = 0; j < n; ++j) {
+    std::vector<double> xp = x, xm = x, gp(m), gm(m);
+    xp[j] += h;
+    xm[j] -= h;
+    c.Evaluate(xp.data(), gp.data());
+    c.Evaluate(xm.data(), gm.data());
+    for (int i = 0; i < m; ++i) {
+      const double fd = (gp[i] - gm[i]) / (2 * h);
+      // The soft minimum is smooth; lambda_min is smooth where it is simple
+      // (a random full point: almost surely), so no kink lies within +-h.
+      EXPECT_NEAR(jac[static_cast<std::size_t>(i) * n + j], fd, 1e-5 * std::max(1.0, std::abs(fd)))
+          << "constraint " << i << ", " << f.names()[j];
+    }
+  }
+}
+
+TEST(ExtraMargins, EveryConstrainedConditionHasItsOwnEntry) {
+  std::vector<int> seen;
+  for (int i = 0; i < static_cast<int>(ConditionId::kT1); ++i) {
+    const int k = ExtraMarginIndex(static_cast<ConditionId>(i));
+    EXPECT_GE(k, 0);
+    EXPECT_LT(k, static_cast<int>(ExtraMargins{}.size()));
+    EXPECT_EQ(std::count(seen.begin(), seen.end(), k), 0) << i;
+    seen.push_back(k);
+  }
+  EXPECT_DEATH(ExtraMarginIndex(ConditionId::kT1), "Theorem 1");
+}
+
+// The constructor's written preconditions are enforced (check.h's throwing
+// tier: a caller can pass these values), each message naming what is wrong.
+TEST(Preconditions, DesignConstraintsRejectAnInvalidProblemOrAProfileOfAnotherGait) {
+  const DesignProblem p = ReducedDesignProblem();
+  const TrajectoryProfile profile = Profile(p);
+  const ScheduleFamily f(p.family, p.bounds, p.omega_rad_per_s());
+  EXPECT_NO_THROW(DesignConstraints(p, f, profile, 16, ExtraMargins{}));
+  DesignProblem bad = p;
+  bad.eps = -1.0;
+  ExpectInvalidArgument([&] { DesignConstraints(bad, f, profile, 16, ExtraMargins{}); }, "eps");
+  bad = p;
+  bad.scenarios.clear();
+  ExpectInvalidArgument([&] { DesignConstraints(bad, f, profile, 16, ExtraMargins{}); },
+                        "scenarios");
+  // A profile of a gait twice as long: its samples are not the problem's times.
+  DesignProblem longer = p;
+  longer.gait.period_s *= 2.0;
+  const TrajectoryProfile other = Profile(longer);
+  ExpectInvalidArgument([&] { DesignConstraints(p, f, other, 16, ExtraMargins{}); },
+                        "is not one of the problem's gait");
+  // A profile that lost its samples.
+  TrajectoryProfile empty = profile;
+  empty.me_min_kg.clear();
+  empty.me_max_kg.clear();
+  empty.me_rate.clear();
+  ExpectInvalidArgument([&] { DesignConstraints(p, f, empty, 16, ExtraMargins{}); },
+                        "is not one of the problem's gait");
+  // A family of another frequency.
+  const ScheduleFamily g(p.family, p.bounds, 2.0 * p.omega_rad_per_s());
+  ExpectInvalidArgument([&] { DesignConstraints(p, g, profile, 16, ExtraMargins{}); },
+                        "the family's omega");
+  ExpectInvalidArgument([&] { DesignConstraints(p, f, profile, 0, ExtraMargins{}); },
+                        "samples = 0");
+  ExpectInvalidArgument([&] { DesignConstraints(p, f, profile, 16, ExtraMargins{}, 0); },
+                        "groups = 0");
+}
+
+}  // namespace
+}  // namespace vic::design

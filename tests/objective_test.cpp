@@ -1,0 +1,224 @@
+// Tests of the tracking objective (designer/objective.h) on a reduced
+// problem: residuals, Jacobian and gradient against the objective and
+// central differences, independence of the thread count, which error axes
+// count in swing and stance, and the constructor's preconditions.
+
+#include "vic/designer/objective.h"
+
+#include <ceres/jet.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "designer_test_support.h"
+#include "vic/designer/autodiff.h"
+#include "vic/designer/schedule_family.h"
+#include "vic/designer/thread_pool.h"
+
+namespace vic::design {
+namespace {
+
+using vic::testing::ExpectInvalidArgument;
+using vic::testing::ReducedDesignProblem;
+using Jet = ceres::Jet<double, kJacobianLanes>;
+
+TEST(TrackingObjective, ResidualsSquaredSumToTheObjective) {
+  const DesignProblem p = ReducedDesignProblem();
+  ThreadPool pool(2);
+  const TrackingObjective obj(p, 1e-3, &pool);
+  const ScheduleFamily f(p.family, p.bounds, p.omega_rad_per_s());
+  std::vector<double> x;
+  ASSERT_TRUE(f.Encode(ConstantSchedule(0.2 * Matrix3d::Identity(), 24 * Matrix3d::Identity(),
+                                        8000 * Matrix3d::Identity(), 5, p.omega_rad_per_s()),
+                       &x, nullptr));
+  std::vector<double> r(obj.residual_count());
+  Evaluation e;
+  ASSERT_TRUE(obj.Residuals(f, x.data(), r.data(), nullptr, &e));
+  double sum = 0.0;
+  for (double v : r) sum += v * v;
+  EXPECT_NEAR(sum, e.objective_m2, 1e-12 * e.objective_m2);
+  // 0.4 s at 500 Hz: 200 samples of 3 entries.
+  EXPECT_EQ(obj.residual_count(), 600);
+  EXPECT_EQ(e.runs[0].samples, 200);
+  // And the same as Evaluate() of the decoded schedule.
+  const Evaluation e2 = obj.Evaluate(f.Decode(x));
+  EXPECT_DOUBLE_EQ(e2.objective_m2, e.objective_m2);
+  EXPECT_GT(e.runs[0].peak_contact_force_N, 1.0);  // it does reach the ground
+}
+
+TEST(TrackingObjective, JacobianMatchesCentralDifferences) {
+  DesignProblem p = ReducedDesignProblem();
+  // Without ground damping the contact force is continuous at touch-down
+  // (k pen = 0 there). With damping it jumps by c v, and the forward-mode
+  // derivative, which holds the located crossing time fixed, misses that
+  // jump's share (measured here: 0.15 % of dJ/dK0_33 with 20 N s/m).
+  p.scenarios[0].scenario.environment.ground_damping_N_s_per_m = 0.0;
+  ThreadPool pool(2);
+  const TrackingObjective obj(p, 1e-3, &pool);
+  const ScheduleFamily f(p.family, p.bounds, p.omega_rad_per_s());
+  std::vector<double> x;
+  ASSERT_TRUE(f.Encode(ConstantSchedule(0.2 * Matrix3d::Identity(), 24 * Matrix3d::Identity(),
+                                        8000 * Matrix3d::Identity(), 5, p.omega_rad_per_s()),
+                       &x, nullptr));
+  // Layout (diagonal, 1 harmonic): H0 0-2, Hc1 3-5, Hs1 6-8, D 9-17, K 18-26, alpha 27.
+  x[3] = 0.2;   // Hc1_11
+  x[12] = 0.1;  // Dc1_11
+  const int n = f.size(), m = obj.residual_count();
+  std::vector<double> r(m), J(static_cast<std::size_t>(m) * n), limit_gradient;
+  Evaluation e;
+  ASSERT_TRUE(obj.Residuals(f, x.data(), r.data(), J.data(), &e, &limit_gradient));
+  // The Jet run's values are the double run's.
+  std::vector<double> r0(m);
+  ASSERT_TRUE(obj.Residuals(f, x.data(), r0.data(), nullptr, nullptr));
+  for (int i = 0; i < m; ++i) EXPECT_NEAR(r[i], r0[i], 1e-12);
+  // Gradient of J = |r|^2 along a few variables against central differences
+  // of J itself (the residuals are piecewise smooth: saturation and contact
+  // switch, so compare the sum, step 1e-6 in the normalised variables).
+  for (int j : {2, 12, 20, 23, n - 1}) {
+    double g = 0.0;
+    for (int i = 0; i < m; ++i) g += 2.0 * r[i] * J[static_cast<std::size_t>(i) * n + j];
+    const double h = 1e-6;
+    std::vector<double> xp = x, xm = x, rp(m), rm(m);
+    xp[j] += h;
+    xm[j] -= h;
+    ASSERT_TRUE(obj.Residuals(f, xp.data(), rp.data(), nullptr, nullptr));
+    ASSERT_TRUE(obj.Residuals(f, xm.data(), rm.data(), nullptr, nullptr));
+    double jp = 0.0, jm = 0.0;
+    for (int i = 0; i < m; ++i) {
+      jp += rp[i] * rp[i];
+      jm += rm[i] * rm[i];
+    }
+    const double fd = (jp - jm) / (2 * h);
+    EXPECT_NEAR(g, fd, 1e-3 * std::abs(fd) + 1e-12) << f.names()[j];
+  }
+  ASSERT_EQ(limit_gradient.size(), static_cast<std::size_t>(4 * n));
+}
+
+// The search's gradient: dJ/dx by forward-mode Jets against central
+// differences of J, on every variable of a harmonic family (ground damping 0:
+// see JacobianMatchesCentralDifferences), and equal to 2 r^T dr/dx.
+TEST(TrackingObjective, GradientMatchesCentralDifferencesAndTheJacobian) {
+  DesignProblem p = ReducedDesignProblem();
+  p.scenarios[0].scenario.environment.ground_damping_N_s_per_m = 0.0;
+  ThreadPool pool(2);
+  const TrackingObjective obj(p, 1e-3, &pool);
+  const ScheduleFamily f({2, MatrixStructure::kDiagonal}, p.bounds, p.omega_rad_per_s());
+  std::vector<double> x;
+  ASSERT_TRUE(f.Encode(ConstantSchedule(0.2 * Matrix3d::Identity(), 24 * Matrix3d::Identity(),
+                                        3000 * Matrix3d::Identity(), 5, p.omega_rad_per_s()),
+                       &x, nullptr));
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-0.1, 0.1);
+  for (int i = 0; i < f.size(); ++i) {
+    if (f.names()[i].find('0') == std::string::npos) x[i] = u(rng);  // small harmonics
+  }
+  const int n = f.size(), m = obj.residual_count();
+  double J = 0.0;
+  std::vector<double> grad(n);
+  Evaluation e;
+  ASSERT_TRUE(obj.Gradient(f, x.data(), &J, grad.data(), &e));
+  EXPECT_NEAR(J, e.objective_m2, 1e-12 * J);
+  std::vector<double> r(m), jac(static_cast<std::size_t>(m) * n);
+  ASSERT_TRUE(obj.Residuals(f, x.data(), r.data(), jac.data(), nullptr));
+  // Central differences of J at h = 1e-5 (truncation and round-off below
+  // 1e-4 of the gradient's scale). The forward-mode derivative holds each
+  // located contact crossing time fixed, which the differences do not: up to
+  // 0.12 % of the largest component measured here, hence 0.5 %.
+  const double h = 1e-5;
+  double scale = 0.0;
+  for (double g : grad) scale = std::max(scale, std::abs(g));
+  ASSERT_GT(scale, 0.0);
+  for (int j = 0; j < n; ++j) {
+    double from_jacobian = 0.0;
+    for (int i = 0; i < m; ++i)
+      from_jacobian += 2.0 * r[i] * jac[static_cast<std::size_t>(i) * n + j];
+    EXPECT_NEAR(grad[j], from_jacobian, 1e-9 * scale) << f.names()[j];
+    std::vector<double> xp = x, xm = x;
+    xp[j] += h;
+    xm[j] -= h;
+    const double fd =
+        (obj.Evaluate(f, xp.data()).objective_m2 - obj.Evaluate(f, xm.data()).objective_m2) /
+        (2 * h);
+    EXPECT_NEAR(grad[j], fd, 5e-3 * scale) << f.names()[j];
+  }
+}
+
+TEST(TrackingObjective, DoesNotDependOnTheThreadCount) {
+  DesignProblem p = ReducedDesignProblem();
+  // Two scenarios so that there is something to run in parallel.
+  p.scenarios.push_back(p.scenarios[0]);
+  p.scenarios[1].scenario.controller_model = ScaleMasses(p.leg, {1.2, 0.8, 1.2});
+  const ImpedanceSchedule s =
+      ConstantSchedule(0.2 * Matrix3d::Identity(), 24 * Matrix3d::Identity(),
+                       8000 * Matrix3d::Identity(), 5, p.omega_rad_per_s());
+  ThreadPool one(1), three(3);
+  const Evaluation a = TrackingObjective(p, 1e-3, &one).Evaluate(s);
+  const Evaluation b = TrackingObjective(p, 1e-3, &three).Evaluate(s);
+  EXPECT_EQ(a.objective_m2, b.objective_m2);
+  EXPECT_EQ(a.runs[1].peak_contact_force_N, b.runs[1].peak_contact_force_N);
+}
+
+// The constructor's written preconditions are enforced (check.h's throwing
+// tier: a caller can pass these values), each message naming what is wrong.
+TEST(Preconditions, TrackingObjectiveRejectsAnInvalidProblemStepOrPool) {
+  const DesignProblem p = ReducedDesignProblem();
+  ThreadPool pool(1);
+  EXPECT_NO_THROW(TrackingObjective(p, 1e-3, &pool));
+  DesignProblem bad = p;
+  bad.scenarios[0].weight = -1.0;
+  ExpectInvalidArgument([&] { TrackingObjective(bad, 1e-3, &pool); }, "scenarios[0].weight");
+  for (double dt : {-1e-3, std::nan(""), HUGE_VAL}) {
+    ExpectInvalidArgument([&] { TrackingObjective(p, dt, &pool); }, "dt_s");
+  }
+  ExpectInvalidArgument([&] { TrackingObjective(p, 1e-3, nullptr); }, "no thread pool");
+}
+
+TEST(TrackingObjective, CountsTheNormalAxisOnlyInSwingAndNeverIntoTheGround) {
+  DesignProblem p = ReducedDesignProblem();
+  p.scenarios[0].scenario.integration.duration_s = 0.6;  // swing, early touch-down, stance
+  ThreadPool pool(1);
+  const TrackingObjective obj(p, 1e-3, &pool);
+  const ImpedanceSchedule s =
+      ConstantSchedule(0.2 * Matrix3d::Identity(), 24 * Matrix3d::Identity(),
+                       3000 * Matrix3d::Identity(), 5, p.omega_rad_per_s());
+  std::vector<Trace> traces;
+  const Evaluation e = obj.Evaluate(s, &traces);
+  ASSERT_TRUE(e.ok);
+  const double z_g = p.scenarios[0].scenario.environment.ground[0].height_m;
+  double swing = 0.0, stance = 0.0, all = 0.0;
+  int n_swing = 0, n_stance = 0, touching_in_swing = 0;
+  for (const TraceSample& t : traces[0]) {
+    const Vector3d err = t.foot_m - t.desired_foot_m;
+    const double tangential = err.head<2>().squaredNorm();
+    all += err.squaredNorm();
+    if (t.swing) {
+      // Below the ground the desired path cannot be followed: only the
+      // foot's height above the ground counts there.
+      const double normal =
+          t.desired_foot_m.z() < z_g ? std::max(0.0, t.foot_m.z() - z_g) : err.z();
+      swing += tangential + normal * normal;
+      ++n_swing;
+      touching_in_swing += t.force_N.norm() > 0.0;
+    } else {
+      stance += tangential;
+      ++n_stance;
+    }
+  }
+  ASSERT_GT(n_swing, 0);
+  ASSERT_GT(n_stance, 0);
+  EXPECT_GT(touching_in_swing, 0);  // the ground 3 mm above: an early touch-down
+  const ScenarioRun& r = e.runs[0];
+  EXPECT_NEAR(r.swing_rms_error_m, std::sqrt(swing / n_swing), 1e-12);
+  EXPECT_NEAR(r.stance_tangential_rms_error_m, std::sqrt(stance / n_stance), 1e-12);
+  EXPECT_NEAR(e.objective_m2, (swing + stance) / (n_swing + n_stance), 1e-15);
+  // The uncounted normal-axis error is most of the error on this ground.
+  EXPECT_LT(e.objective_m2, 0.5 * all / (n_swing + n_stance));
+  EXPECT_GT(e.peak_contact_force_N, 1.0);
+}
+
+}  // namespace
+}  // namespace vic::design

@@ -1,0 +1,64 @@
+// Tests of the staged search (designer/search.h) on a reduced problem.
+
+#include "vic/designer/search.h"
+
+#include <ceres/jet.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "designer_test_support.h"
+#include "vic/designer/autodiff.h"
+#include "vic/designer/design_constraints.h"
+#include "vic/designer/objective.h"
+#include "vic/designer/schedule_family.h"
+#include "vic/designer/thread_pool.h"
+
+namespace vic::design {
+namespace {
+
+using vic::testing::Profile;
+using vic::testing::ReducedDesignProblem;
+using Jet = ceres::Jet<double, kJacobianLanes>;
+
+TEST(Search, NeverLosesItsFeasibleStartAndEndsFeasible) {
+  const DesignProblem p = ReducedDesignProblem();
+  const TrajectoryProfile profile = Profile(p);
+  ThreadPool pool(2);
+  const ScheduleFamily f(p.family, p.bounds, p.omega_rad_per_s());
+  const DesignConstraints c(p, f, profile, p.design_samples, ExtraMargins{});
+  const TrackingObjective obj(p, p.search.design_dt_s, &pool);
+  std::vector<double> start;
+  ASSERT_TRUE(f.Encode(ConstantSchedule(0.2 * Matrix3d::Identity(), 24 * Matrix3d::Identity(),
+                                        8000 * Matrix3d::Identity(), 5, p.omega_rad_per_s()),
+                       &start, nullptr));
+  SearchInput in;
+  in.problem = &p;
+  in.family = &f;
+  in.constraints = &c;
+  in.objective = &obj;
+  in.starts = {start};
+  in.label = "test";
+  int reports = 0;
+  const SearchResult r = RunSearch(in, [&](const SearchProgress&) { ++reports; });
+  ASSERT_TRUE(r.feasible);
+  EXPECT_TRUE(std::isfinite(r.start_objective_m));
+  // The result is the best point seen: never worse than the feasible start,
+  // and what it reports is what a fresh evaluation of it gives.
+  EXPECT_LE(r.evaluation.objective_m(), r.start_objective_m);
+  // (The gradient stage's values come from its Jet runs: equal to round-off.)
+  EXPECT_NEAR(obj.Evaluate(f, r.x.data()).objective_m2, r.evaluation.objective_m2,
+              1e-9 * r.evaluation.objective_m2);
+  EXPECT_LE(c.MaxViolation(r.x.data()), 0.0);
+  EXPECT_LE(r.evaluation.limit_violation, 0.0);
+  EXPECT_GT(reports, 0);
+  // Each stage starts from the best so far and never loses it.
+  ASSERT_GE(r.stages.size(), 2u);
+  for (std::size_t i = 1; i < r.stages.size(); ++i) {
+    EXPECT_LE(r.stages[i].objective_after_m, r.stages[i].objective_before_m) << r.stages[i].stage;
+  }
+}
+
+}  // namespace
+}  // namespace vic::design
