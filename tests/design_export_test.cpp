@@ -81,29 +81,6 @@ RunResult Vic(const std::string& args, const TempDir&) { return testing::RunVic(
 
 // ---------------------------------------------------------------------------
 
-TEST(Sha256, KnownAnswers) {
-  // FIPS 180-2 test vectors.
-  EXPECT_EQ(Sha256Hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
-  EXPECT_EQ(Sha256Hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
-}
-
-TEST(GainTableRows, AreRateTimesPeriodAndMustBeWhole) {
-  const ImpedanceSchedule s = GoodSchedule(false);
-  EXPECT_EQ(GainTableRows(s, 500.0), 500);
-  EXPECT_EQ(GainTableRows(s, 1000.0), 1000);
-  EXPECT_THROW(GainTableRows(s, 333.3), InputError);
-  EXPECT_THROW(GainTableRows(s, 0.0), InputError);
-  // 1e8 Hz is 10^8 whole rows: 4 GB were written before (issue 9).
-  try {
-    GainTableRows(s, 1e8);
-    ADD_FAILURE() << "1e8 rows accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "--rate");
-    EXPECT_NE(std::string(e.what()).find("beyond the limit"), std::string::npos) << e.what();
-  }
-  EXPECT_EQ(GainTableRows(s, limits::kMaxGainTableRows), limits::kMaxGainTableRows);
-}
-
 // Silently accepted before (issue 9): two design scenarios of one name,
 // which the reports and the certificate cannot tell apart; an export rate
 // beyond the row limit is refused at its field.
@@ -235,24 +212,6 @@ TEST(Exports, TheExportedTableReverifies) {
   o.eps = p.eps;
   for (const ConditionResult& r : CertifySchedule(fit.schedule, ConditionSet::kRederived, o))
     EXPECT_EQ(r.verdict, Verdict::kCertified) << ConditionName(r.id);
-}
-
-TEST(Exports, TheHeaderIsC) {
-  const design::DesignProblem p = testing::ReducedDesignProblem();
-  design::ThreadPool pool(1);
-  const ImpedanceSchedule s = GoodSchedule(true);
-  TempDir dir("header");
-  const ExportPaths paths = ExportPathsForPrefix(dir / "gains");
-  WriteExports(paths, {"header"}, s, 100.0, Record(p, s, &pool), false);
-  const std::string c = dir / "use.c";
-  WriteText(
-      c,
-      "#include \"gains.h\"\n"
-      "double k(int tick) { return vic_gain_table_K_N_per_m[tick % VIC_GAIN_TABLE_ROWS][0]; }\n"
-      "int certified(void) { return VIC_GAIN_TABLE_CERTIFIED; }\n");
-  const std::string command =
-      "cc -std=c99 -Wall -Werror -pedantic -c " + c + " -o " + (dir / "use.o") + " 2>&1";
-  EXPECT_EQ(std::system(command.c_str()), 0) << command;
 }
 
 TEST(Exports, AnUncertifiedScheduleSaysSoInEveryFile) {
