@@ -1,6 +1,7 @@
 add_library(vic_io
   atomic_file.cc
   output_set.cc
+  interrupt.cc
   plot.cc
   yaml_util.cc
   input_file.cc

@@ -16,6 +16,7 @@
 
 #include "vic/io/atomic_file.h"
 #include "vic/io/input_error.h"
+#include "vic/io/interrupt.h"
 
 namespace vic::io {
 namespace {
@@ -323,6 +324,7 @@ OutputSet::OutputSet(std::vector<OutputFile> files, bool overwrite, std::string 
     const fs::path staging = parent / ("." + abs.filename().string() + tag);
     if (::mkdir(staging.c_str(), 0777) == 0) {
       staging_ = staging.string();
+      interrupt_slot_ = RegisterStaging(staging_, created_);
       return;
     }
     const std::string why = std::strerror(errno);
@@ -338,6 +340,7 @@ OutputSet::OutputSet(std::vector<OutputFile> files, bool overwrite, std::string 
                      std::string("cannot create files in this folder: ") + std::strerror(errno));
   }
   staging_ = staging.string();
+  interrupt_slot_ = RegisterStaging(staging_, created_);
 }
 
 void OutputSet::RemoveCreated() {
@@ -351,6 +354,8 @@ OutputSet::~OutputSet() {
   std::error_code ec;
   if (!committed_ && !staging_.empty()) fs::remove_all(staging_, ec);
   if (!committed_) RemoveCreated();
+  // After the removal: a signal meanwhile removes the rest.
+  UnregisterStaging(interrupt_slot_);
 }
 
 std::string OutputSet::Staged(const std::string& path) const {
@@ -378,6 +383,22 @@ void OutputSet::RemoveOnCommit(const std::string& path) {
 
 std::vector<std::string> OutputSet::Commit() {
   if (committed_) throw std::logic_error("OutputSet: committed twice");
+  // A signal from here on waits until the files are in place (or the
+  // commit failed, and the staging folder is removed as in a failed run).
+  BeginCommit(interrupt_slot_);
+  std::vector<std::string> placed;
+  try {
+    placed = CommitFiles();
+  } catch (...) {
+    EndCommit(interrupt_slot_, false);
+    throw;
+  }
+  EndCommit(interrupt_slot_, true);
+  interrupt_slot_ = -1;
+  return placed;
+}
+
+std::vector<std::string> OutputSet::CommitFiles() {
   std::error_code ec;
   // Whatever a writer left in the staging folder besides the declared files
   // (a temporary of a failed writer) is not part of the set.

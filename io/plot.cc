@@ -11,6 +11,7 @@
 #include "vic/format_number.h"
 #include "vic/io/atomic_file.h"
 #include "vic/io/input_error.h"
+#include "vic/io/interrupt.h"
 
 namespace vic::io {
 namespace {
@@ -44,20 +45,6 @@ std::string Quote(std::string_view s) {
       out += "''";
     } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
       out += ' ';
-    } else {
-      out += c;
-    }
-  }
-  return out + "'";
-}
-
-// The shell's syntax: '...' takes everything literally; a quote inside is
-// closed, escaped and reopened.
-std::string ShellQuote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) {
-    if (c == '\'') {
-      out += "'\\''";
     } else {
       out += c;
     }
@@ -508,14 +495,9 @@ void WritePlotPng(const std::string& path, const PlotFigure& figure, bool overwr
       throw InputError(path, "output", "cannot write the plot script beside it");
     }
   }
-  const std::string command = "gnuplot " + ShellQuote(script_path) + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
+  // A registered child (interrupt.h): an interrupted `vic` stops it.
   std::string output;
-  if (pipe) {
-    char buffer[512];
-    while (std::fgets(buffer, sizeof buffer, pipe)) output += buffer;
-  }
-  const int status = pipe ? ::pclose(pipe) : -1;
+  const int status = RunCapturingOutput({"gnuplot", script_path}, &output);
   if (status != 0 || !std::filesystem::exists(png_tmp)) {
     cleanup();
     throw InputError(path, "output",

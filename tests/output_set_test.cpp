@@ -14,6 +14,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -318,10 +320,15 @@ TEST(OutputCli, AnInputErrorLeavesNoOutputFolder) {
   return ::testing::AssertionSuccess();
 }
 
-// Starts `vic ARGS...` as a child with its output discarded.
-pid_t Spawn(const std::vector<std::string>& args) {
+// Starts `vic ARGS...` as a child with its output discarded (and PATH
+// starting with `path_first`, when given).
+pid_t Spawn(const std::vector<std::string>& args, const std::string& path_first = "") {
   const pid_t pid = ::fork();
   if (pid == 0) {
+    if (!path_first.empty()) {
+      const char* path = std::getenv("PATH");
+      ::setenv("PATH", (path_first + ":" + (path ? path : "/usr/bin:/bin")).c_str(), 1);
+    }
     std::vector<char*> argv;
     const std::string vic = std::string(VIC_BINARY_DIR) + "/vic";
     argv.push_back(const_cast<char*>(vic.c_str()));
@@ -380,6 +387,115 @@ TEST(OutputCli, AKilledDesignLeavesNothingOrTheCompleteSet) {
     const std::string name = e.path().filename().string();
     EXPECT_EQ(name.find(".vic-staging."), std::string::npos) << name << " left beside the output";
   }
+}
+
+// No staging folder of any run left in `root` or below (nor temporaries).
+::testing::AssertionResult NoStaging(const std::string& root) {
+  const std::vector<std::string> left = Leftovers(root);
+  if (left.empty()) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << left.front() << " left behind";
+}
+
+// Has process `pid` ended (gone, or a zombie nobody reaps)?
+bool Ended(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string stat;
+  if (!in || !std::getline(in, stat)) return true;
+  const std::size_t close = stat.rfind(')');
+  return close != std::string::npos && close + 2 < stat.size() && stat[close + 2] == 'Z';
+}
+
+// Waits for `file` to hold a PID (at most `seconds`); 0 if it never does.
+pid_t WaitForPidFile(const std::string& file, double seconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end) {
+    std::ifstream in(file);
+    long pid = 0;
+    if (in >> pid && pid > 0) return static_cast<pid_t>(pid);
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return 0;
+}
+
+// SIGINT, SIGTERM or SIGHUP while `vic simulate` waits for gnuplot (a
+// stand-in that sleeps, so the moment is certain): the run ends as killed
+// by that signal, its gnuplot is stopped, and neither its output folder nor
+// a staging folder is left.
+TEST(OutputCli, AnInterruptedRunStopsGnuplotAndLeavesNothing) {
+  TempDir dir("ocli_signal");
+  const std::string bin = dir / "bin";
+  fs::create_directories(bin);
+  const std::string pid_file = dir / "gnuplot.pid";
+  WriteText(bin + "/gnuplot", "#!/bin/sh\necho $$ > '" + pid_file + "'\nexec sleep 60\n");
+  fs::permissions(bin + "/gnuplot", fs::perms::owner_all);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    SCOPED_TRACE(::strsignal(sig));
+    fs::remove(pid_file);
+    const std::string out = dir / ("run" + std::to_string(sig));
+    // The built-in paper scenario, 0.2 s of it.
+    const pid_t vic = Spawn({"simulate", "--out", out + "/", "--duration", "0.2"}, bin);
+    const pid_t gnuplot = WaitForPidFile(pid_file, 300.0);
+    ASSERT_GT(gnuplot, 0) << "vic simulate never started gnuplot";
+    EXPECT_FALSE(Ended(gnuplot));
+    ::kill(vic, sig);
+    int status = 0;
+    ::waitpid(vic, &status, 0);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig)
+        << "status " << status << ": not ended by the signal";
+    bool ended = false;
+    for (int i = 0; i < 500 && !ended; ++i) {
+      ended = Ended(gnuplot);
+      if (!ended) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    EXPECT_TRUE(ended) << "gnuplot (PID " << gnuplot << ") outlived the interrupted vic";
+    if (!ended) ::kill(gnuplot, SIGKILL);
+    EXPECT_FALSE(fs::exists(out)) << "the output folder of an interrupted run";
+    EXPECT_TRUE(NoStaging(dir.str()));
+  }
+}
+
+// SIGTERM at moments spread over a `vic design` (with its plots: gnuplot
+// runs near the end), fresh and over a complete set: the folder holds
+// nothing or a complete, consistent set, and no staging is left at once,
+// without a later run to clean up.
+TEST(OutputCli, ASigtermedDesignLeavesNothingOrTheCompleteSetAndNoStaging) {
+  TempDir dir("ocli_term");
+  const std::string problem = dir / "problem.yaml";
+  WriteText(problem, vic::testing::kReducedProblem);
+  auto args = [&](const std::string& out, bool force) {
+    std::vector<std::string> a = {"design", problem, "--out", out, "--quiet"};
+    if (force) a.push_back("--force");
+    return a;
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  const pid_t full = Spawn(args(dir / "full", false));
+  int status = 0;
+  ::waitpid(full, &status, 0);
+  const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the reduced design failed";
+  ASSERT_TRUE(NothingOrComplete(dir / "full"));
+  int signalled = 0, n = 0;
+  for (double m : {0.1, 0.5, 0.9, 0.97}) {
+    for (bool rerun : {false, true}) {
+      const std::string out = rerun ? dir / "full" : dir / ("fresh" + std::to_string(n++));
+      const pid_t child = Spawn(args(out, rerun));
+      std::this_thread::sleep_for(std::chrono::duration<double>(m * run_s));
+      ::kill(child, SIGTERM);
+      ::waitpid(child, &status, 0);
+      const bool by_signal = WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM;
+      signalled += by_signal;
+      EXPECT_TRUE(by_signal || (WIFEXITED(status) && WEXITSTATUS(status) == 0))
+          << "status " << status << " at " << m << " of a run";
+      EXPECT_TRUE(NothingOrComplete(out)) << "SIGTERM at " << m << " of a run";
+      if (rerun) {
+        EXPECT_TRUE(fs::exists(dir / "full/certificate.json"));
+      } else if (by_signal) {
+        EXPECT_FALSE(fs::exists(out)) << "an empty folder at " << m;
+      }
+      EXPECT_TRUE(NoStaging(dir.str())) << "SIGTERM at " << m << " of a run";
+    }
+  }
+  EXPECT_GE(signalled, 4) << "most runs should have been interrupted";
 }
 
 }  // namespace

@@ -33,6 +33,10 @@
 // write-then-rename scheme (`FILE.tmp.PID.N`, `FILE.tmp.PID.N.png`) of dead
 // processes beside a declared file are removed too.
 //
+// An interrupted run (SIGINT, SIGTERM, SIGHUP: interrupt.h) removes its
+// staging folder and the folders it created before it ends; a signal during
+// Commit() waits until the set is in place.
+//
 // Common mistakes: writing to the final path instead of Staged(path) (the
 // file then bypasses the transaction and Commit() replaces it by nothing or
 // removes it); forgetting Commit() (the destructor discards everything).
@@ -114,8 +118,10 @@ class OutputSet {
   bool whole_folder_ = false;         // staging_ becomes folder_ by one rename
   std::vector<std::string> created_;  // folders this set created, outermost first
   bool committed_ = false;
+  int interrupt_slot_ = -1;  // interrupt.h: removed on SIGINT/SIGTERM/SIGHUP
 
   void RemoveCreated();
+  std::vector<std::string> CommitFiles();
 };
 
 /// `prefix` as a file prefix: one that ends in a path separator names a
