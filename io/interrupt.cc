@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -34,8 +35,11 @@ struct StagingSlot {
 };
 
 StagingSlot g_staging[kInterruptSlots];
-std::atomic<pid_t> g_children[kInterruptSlots];  // 0 = free
-std::atomic<int> g_pending{0};                   // a signal that waits for a commit
+// A child's PID; 0 = free; kSpawning: a thread is starting one (with the
+// signals blocked, so not the handler's thread), its PID follows.
+constexpr pid_t kSpawning = -1;
+std::atomic<pid_t> g_children[kInterruptSlots];
+std::atomic<int> g_pending{0};  // a signal that waits for a commit
 
 static_assert(std::atomic<int>::is_always_lock_free && std::atomic<pid_t>::is_always_lock_free,
               "the signal handler needs lock-free atomics");
@@ -102,7 +106,14 @@ void RemoveTree(const char* path) {
 // must then wait for it).
 bool CleanUp() {
   for (std::atomic<pid_t>& c : g_children) {
-    const pid_t pid = c.load();
+    pid_t pid = c.load();
+    // A child being started: its PID is stored within microseconds (at
+    // most 2 s are waited for it, should that thread be stopped).
+    for (int i = 0; pid == kSpawning && i < 2000; ++i) {
+      struct timespec ms = {0, 1000000};
+      ::nanosleep(&ms, nullptr);
+      pid = c.load();
+    }
     if (pid > 0) ::kill(pid, SIGTERM);
   }
   bool committing = false;
@@ -236,8 +247,22 @@ int RunCapturingOutput(const std::vector<std::string>& argv, std::string* output
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
+  // The child is registered before it exists (kSpawning) and its PID
+  // stored before this thread can take a signal: a handler on another
+  // thread waits for the PID, so no child outlives an interrupted run.
+  sigset_t block, old_mask;
+  sigemptyset(&block);
+  for (int s : kSignals) sigaddset(&block, s);
+  ::pthread_sigmask(SIG_BLOCK, &block, &old_mask);
+  int slot = -1;
+  for (int i = 0; i < kInterruptSlots && slot < 0; ++i) {
+    pid_t expected = 0;
+    if (g_children[i].compare_exchange_strong(expected, kSpawning)) slot = i;
+  }
   pid_t pid = 0;
   const int spawned = ::posix_spawnp(&pid, args[0], &actions, &attr, args.data(), environ);
+  if (slot >= 0) g_children[slot].store(spawned == 0 ? pid : 0);
+  ::pthread_sigmask(SIG_SETMASK, &old_mask, nullptr);
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attr);
   ::close(fds[1]);
@@ -245,13 +270,6 @@ int RunCapturingOutput(const std::vector<std::string>& argv, std::string* output
     ::close(fds[0]);
     *output = "cannot run " + argv[0] + ": " + std::strerror(spawned);
     return -1;
-  }
-  // Registered from here on: a signal before this line leaves the child
-  // to end on its own (it writes into a staging folder that is gone).
-  int slot = -1;
-  for (int i = 0; i < kInterruptSlots && slot < 0; ++i) {
-    pid_t expected = 0;
-    if (g_children[i].compare_exchange_strong(expected, pid)) slot = i;
   }
   char buffer[512];
   for (;;) {
