@@ -10,14 +10,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
 #include "reduced_design_problem.h"
 #include "test_support.h"
-#include "vic/io/sha256.h"
 
 namespace {
 
@@ -187,7 +185,7 @@ TEST_F(VerifyCli, ExactFlagDecidesEveryScheduleConditionExactly) {
   EXPECT_NE(r.err.find("--exact decides whole periods"), std::string::npos) << r.err;
 }
 
-TEST_F(VerifyCli, CertificateRecheckAcceptsAnIntactExportAndRejectsTampering) {
+TEST_F(VerifyCli, CertificateRecheckExitCodes) {
   // An export of the paper's schedule against the reduced design problem
   // (NOT CERTIFIED: Assumption 3 fails; the re-check confirms what the
   // certificate says, violations included).
@@ -203,68 +201,15 @@ TEST_F(VerifyCli, CertificateRecheckAcceptsAnIntactExportAndRejectsTampering) {
   EXPECT_NE(r.out.find("everything agrees"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("C2: verdict: certified by the exact path"), std::string::npos) << r.out;
 
-  // Each kind of tampering, on a fresh copy: what disagrees is named.
-  auto tampered = [&](const std::string& name, const auto& edit) {
-    const std::filesystem::path d = dir_ / name;
-    std::filesystem::copy(good, d, std::filesystem::copy_options::recursive);
-    edit(d);
-    return Verify("--certificate " + (d / "p_certificate.json").string());
-  };
-  auto edit_json = [](const std::filesystem::path& f, const auto& change) {
-    nlohmann::json j = nlohmann::json::parse(vic::testing::ReadText(f.string()));
-    change(j);
-    vic::testing::WriteText(f.string(), j.dump(2));
-  };
-  auto condition = [](nlohmann::json& j, const std::string& id) -> nlohmann::json& {
-    for (nlohmann::json& c : j["conditions"]) {
-      if (c["id"] == id) return c;
-    }
-    throw std::runtime_error("no " + id);
-  };
-  struct Case {
-    std::string name, expected;
-    std::function<void(const std::filesystem::path&)> edit;
-  };
-  const std::vector<Case> cases = {
-      {"csv_edited", "DISAGREES  p.csv: SHA-256",
-       [](const std::filesystem::path& d) {
-         std::string t = vic::testing::ReadText((d / "p.csv").string());
-         t[t.rfind(',') + 1] = t[t.rfind(',') + 1] == '4' ? '5' : '4';
-         vic::testing::WriteText((d / "p.csv").string(), t);
-       }},
-      {"header_missing", "DISAGREES  p.h: SHA-256: the file is missing",
-       [](const std::filesystem::path& d) { std::filesystem::remove(d / "p.h"); }},
-      {"verdict_edited", "DISAGREES  C3: verdict",
-       [&](const std::filesystem::path& d) {
-         edit_json(d / "p_certificate.json",
-                   [&](nlohmann::json& j) { condition(j, "C3")["verdict"] = "violated"; });
-       }},
-      {"margin_inflated", "DISAGREES  C2: margins",
-       [&](const std::filesystem::path& d) {
-         edit_json(d / "p_certificate.json",
-                   [&](nlohmann::json& j) { condition(j, "C2")["margin_lower_bound"] = 5.0; });
-       }},
-      {"eps_raised", "DISAGREES  A1.K: verdict",
-       [&](const std::filesystem::path& d) {
-         edit_json(d / "p_certificate.json", [](nlohmann::json& j) { j["checks"]["eps"] = 3.995; });
-       }},
-      {"schedule_swapped", "DISAGREES  p.csv: holds the schedule",
-       [&](const std::filesystem::path& d) {
-         // A different schedule, with its SHA-256 put in the certificate.
-         std::string t = vic::testing::ReadText((d / "p.yaml").string());
-         t.replace(t.find("[4, 4, 4]"), 9, "[5, 5, 5]");
-         vic::testing::WriteText((d / "p.yaml").string(), t);
-         edit_json(d / "p_certificate.json", [&](nlohmann::json& j) {
-           j["files"]["schedule"]["sha256"] = vic::io::Sha256Hex(t);
-         });
-       }},
-  };
-  for (const Case& c : cases) {
-    r = tampered(c.name, c.edit);
-    EXPECT_EQ(r.exit_code, 1) << c.name << "\n" << r.out << r.err;
-    EXPECT_NE(r.out.find(c.expected), std::string::npos) << c.name << "\n" << r.out;
-    EXPECT_NE(r.out.find("DISAGREE with the certificate"), std::string::npos) << c.name;
-  }
+  // Tampering (each kind: certificate_check_test) is exit code 1 with the
+  // item named.
+  const std::filesystem::path bad = dir_ / "tampered";
+  std::filesystem::copy(good, bad, std::filesystem::copy_options::recursive);
+  std::filesystem::remove(bad / "p.h");
+  r = Verify("--certificate " + (bad / "p_certificate.json").string());
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("DISAGREES  p.h: SHA-256: the file is missing"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("DISAGREE with the certificate"), std::string::npos) << r.out;
   // Not a certificate at all: bad input.
   r = Verify("--certificate " + Write("x.json", "{\"format\": \"other\"}"));
   EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
