@@ -53,6 +53,18 @@ target_compile_options(vic_warnings INTERFACE -Wall -Wextra -Wpedantic)
 if(VIC_WERROR)
   target_compile_options(vic_warnings INTERFACE -Werror)
 endif()
+# GCC's default inlining budgets leave the small Eigen loops inside
+# ceres::Jet arithmetic as out-of-line calls in the templated simulator's
+# large functions (perf: a quarter of a design's time in one such loop).
+# Larger budgets made a Jet<4> simulation 1.8 times faster and a Jet<8> one
+# 3.9 times (bench: BM_GroundScenarioOnJet, both in one run). They triple
+# the compile time, so only the designer (where the Jet runs are) and the
+# benchmarks link this; optimised GCC builds only.
+add_library(vic_jet_inlining INTERFACE)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(vic_jet_inlining INTERFACE
+    "$<$<CONFIG:Release,RelWithDebInfo>:--param=max-inline-insns-single=2000;--param=max-inline-insns-auto=400;--param=inline-unit-growth=400;--param=large-function-growth=1000>")
+endif()
 
 add_subdirectory(src)        # the library: leg model, gait, schedules, controller, estimator, conditions
 add_subdirectory(sim)        # closed-loop simulator

@@ -10,3 +10,8 @@ add_executable(vic_bench
 # tests/random_schedule.h: the random schedules the tests use too.
 target_include_directories(vic_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(vic_bench PRIVATE vic_core vic_sim vic_designer vic_io Ceres::ceres benchmark::benchmark benchmark::benchmark_main vic_warnings)
+# The designer's benchmarks run the Jet simulations the designer runs: built
+# with the designer's inlining budgets (top-level CMakeLists.txt), the
+# others as the libraries they measure are.
+set_source_files_properties(designer_bench.cpp PROPERTIES COMPILE_OPTIONS
+  "$<TARGET_PROPERTY:vic_jet_inlining,INTERFACE_COMPILE_OPTIONS>")

@@ -18,4 +18,4 @@ add_library(vic_designer
 target_include_directories(vic_designer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vic_designer
   PUBLIC vic_sim vic_core Threads::Threads
-  PRIVATE NLopt::nlopt Ceres::ceres vic_warnings)
+  PRIVATE NLopt::nlopt Ceres::ceres vic_warnings vic_jet_inlining)
