@@ -13,6 +13,7 @@
 #include "vic/io/certificate_json.h"
 #include "vic/io/gain_table_header.h"
 #include "vic/io/input_error.h"
+#include "vic/io/json_input.h"
 #include "vic/io/robot_gain_table.h"
 #include "vic/io/robot_params_yaml.h"
 #include "vic/io/schedule_io.h"
@@ -62,7 +63,8 @@ CertificateRecheck RecheckCertificate(const std::string& certificate_path,
     throw InputError(certificate_path, "", "no such file, or it cannot be read");
   }
   ParseCertificateJson(text, certificate_path);  // the format and its required fields
-  const nlohmann::json j = nlohmann::json::parse(text);
+  const JsonInput in(text, certificate_path);
+  const nlohmann::json& j = in.root();
   const std::filesystem::path dir = std::filesystem::path(certificate_path).parent_path();
   CertificateRecheck r;
   auto add = [&](const std::string& item, bool agrees, const std::string& detail) {

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "io_test_support.h"
 #include "reduced_design_problem.h"
 #include "test_support.h"
 #include "vic/exact_certifier.h"
@@ -24,13 +25,12 @@
 namespace vic::io {
 namespace {
 
+using vic::testing::kData;
 using vic::testing::ReadText;
 using vic::testing::TempDir;
 using vic::testing::WriteText;
 
-const std::string kData = std::string(VIC_SOURCE_DIR) + "/data/";
-
-// The item of the first finding whose item starts with `item`, or null.
+// The first finding whose item starts with `item`, or null.
 const CertificateFinding* Find(const CertificateRecheck& r, const std::string& item) {
   for (const CertificateFinding& f : r.findings) {
     if (f.item.rfind(item, 0) == 0) return &f;
