@@ -143,11 +143,8 @@ bool TrackingObjective::Residuals(const ScheduleFamily& family, const double* x,
     if (limit_gradient) limit_gradient->assign(static_cast<std::size_t>(4 * S) * n, 0.0);
     pool_->ParallelFor(S * chunks, [&](int task) {
       const int i = task / chunks, c = task % chunks;
-      std::vector<Jet> xj(n);
-      SeedJetChunk<kJacobianLanes>(x, n, c, xj.data());
-      const ImpedanceScheduleT<Jet> s = family.Decode<Jet>(xj.data());
-      ImpedanceScheduleT<Jet> stance;
-      if (family.switched()) stance = family.DecodeStance<Jet>(xj.data());
+      ImpedanceScheduleT<Jet> s, stance;
+      DecodeJetChunk(family, x, c, &s, &stance);
       Maxima<Jet> maxima;
       ScenarioRun run = RunScenario<Jet>(
           i, s, family.switched() ? &stance : nullptr,

@@ -293,11 +293,8 @@ bool TrackingObjective::Gradient(const ScheduleFamily& family, const double* x, 
       if (tk.pass == 0) runs[tk.scenario] = adjoint[task].run;
       return;
     }
-    std::vector<Jet> xj(n);
-    SeedJetChunk<kJacobianLanes>(x, n, tk.pass, xj.data());
-    const ImpedanceScheduleT<Jet> s = family.Decode<Jet>(xj.data());
-    ImpedanceScheduleT<Jet> stance;
-    if (family.switched()) stance = family.DecodeStance<Jet>(xj.data());
+    ImpedanceScheduleT<Jet> s, stance;
+    DecodeJetChunk(family, x, tk.pass, &s, &stance);
     Jet sum(0.0);
     const int i = tk.scenario;
     ScenarioRun run = RunScenario<Jet>(

@@ -8,12 +8,27 @@
 #include <cmath>
 #include <string>
 #include <type_traits>
+#include <vector>
 
+#include "vic/designer/autodiff.h"
 #include "vic/designer/objective.h"
+#include "vic/designer/schedule_family.h"
 #include "vic/numerics.h"
 #include "vic/sim/closed_loop.h"
 
 namespace vic::design {
+
+/// The schedules of forward pass `chunk` at x: x seeded by SeedJetChunk
+/// (the variables of the chunk get one derivative lane each) and decoded;
+/// `stance` also for a switched family (else left as it is).
+template <typename Jet>
+void DecodeJetChunk(const ScheduleFamily& family, const double* x, int chunk,
+                    ImpedanceScheduleT<Jet>* s, ImpedanceScheduleT<Jet>* stance) {
+  std::vector<Jet> xj(family.size());
+  SeedJetChunk<kJacobianLanes>(x, family.size(), chunk, xj.data());
+  *s = family.Decode<Jet>(xj.data());
+  if (family.switched()) *stance = family.DecodeStance<Jet>(xj.data());
+}
 
 // A sample time closer than this to a step start (relative to dt) is that
 // step start: the simulator's clock accumulates round-off over many steps.
