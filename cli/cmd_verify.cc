@@ -45,6 +45,7 @@ struct VerifyArgs {
   bool json = false;
   std::string plot_file;
   bool force = false;
+  bool quiet = false;            // no progress on stderr
   bool exact = false;            // the exact path for every schedule condition
   std::string certificate_file;  // re-check an exported certificate instead
 };
@@ -190,13 +191,15 @@ void RunVerify(const VerifyArgs& args) {
   // condition as it is decided (a long sampled check is legitimate up to
   // limits::kMaxSampledCheckSamples).
   const auto start = std::chrono::steady_clock::now();
-  options.on_result = [start](const ConditionResult& c) {
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (elapsed < 1.0) return;
-    std::cerr << "vic: verify: " << ConditionName(c.id) << " " << VerdictName(c.verdict) << " ("
-              << c.samples << " samples; " << FormatNumber(elapsed, "%.1f") << " s elapsed)\n";
-  };
+  if (!args.quiet) {
+    options.on_result = [start](const ConditionResult& c) {
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (elapsed < 1.0) return;
+      std::cerr << "vic: verify: " << ConditionName(c.id) << " " << VerdictName(c.verdict) << " ("
+                << c.samples << " samples; " << FormatNumber(elapsed, "%.1f") << " s elapsed)\n";
+    };
+  }
   const Matrix3d X = args.observer_gain * Matrix3d::Identity();
   VerifyResult verified;
   if (!VerifySchedule(in.schedule, leg, CycloidGait(gait_parameters), {X}, options, &verified,
@@ -267,6 +270,9 @@ void RegisterVerifyCommand(CLI::App& app) {
   cmd->add_flag("--json", args->json, "print one JSON object instead of the report");
   cmd->add_option("--plot", args->plot_file, "write a PNG of every condition's margin over time");
   cmd->add_flag("--force", args->force, "overwrite an existing plot file");
+  cmd->add_flag("--quiet", args->quiet,
+                "no progress on stderr (a run longer than a second prints each verdict there as "
+                "it is decided)");
   cmd->add_flag("--exact", args->exact,
                 "decide every schedule condition by the exact path (exact rational arithmetic; "
                 "by default it decides only where the Weyl path is inconclusive)");

@@ -7,11 +7,13 @@
 #include <unistd.h>
 
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -350,6 +352,40 @@ TEST_F(VerifyCli, AGaitPeriodBeyondTheLimitIsRefused) {
   EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
   EXPECT_NE(r.err.find("period_s = 800"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("limit"), std::string::npos) << r.err;
+}
+
+// A long verify (the 4e6 samples of Assumption 3 and Theorem 1 over a
+// horizon of 4000 s: about 2 s) reports each verdict decided after its
+// first second on stderr; stdout holds the JSON object alone, the same as
+// with --quiet, which prints nothing on stderr.
+TEST_F(VerifyCli, ALongRunShowsProgressOnStderrOnlyAndQuietSilencesIt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const RunResult r = Verify("--horizon 4000 --json");
+  const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(r.exit_code, 1) << r.err;  // the paper's schedule violates C4
+  nlohmann::json parsed;
+  EXPECT_NO_THROW(parsed = nlohmann::json::parse(r.out)) << r.out;
+  EXPECT_TRUE(parsed.contains("conditions")) << r.out;
+  const std::regex line(R"(vic: verify: \S+ \S+ \((\d+) samples; ([0-9.]+) s elapsed\))");
+  std::istringstream err(r.err);
+  int lines = 0;
+  for (std::string l; std::getline(err, l); ++lines) {
+    std::smatch m;
+    ASSERT_TRUE(std::regex_match(l, m, line)) << "not a progress line: " << l;
+    EXPECT_GE(std::stod(m[2]), 1.0) << "progress before the first second: " << l;
+  }
+  // The last check ends within a second of the exit on any machine where
+  // the run took 2 s or more: it printed.
+  if (run_s >= 2.0) {
+    EXPECT_GE(lines, 1) << "no progress in a run of " << run_s << " s";
+  } else if (run_s < 1.0) {
+    EXPECT_EQ(lines, 0);
+  }
+
+  const RunResult q = Verify("--horizon 4000 --json --quiet");
+  EXPECT_EQ(q.exit_code, 1) << q.err;
+  EXPECT_EQ(q.err, "");
+  EXPECT_EQ(q.out, r.out);
 }
 
 }  // namespace
