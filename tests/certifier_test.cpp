@@ -573,38 +573,5 @@ TEST(SampledChecks, NeverPassWithoutSamplesAndRefuseHorizonsBeyondTheLimit) {
                std::invalid_argument);
 }
 
-// The trajectory profile is estimated before it is allocated: a gait period
-// of 1e6 s took 15.6 GB before (here the step makes the count huge).
-TEST(SampledChecks, TrajectoryProfileBeyondTheLimitIsRefusedBeforeAllocating) {
-  TrajectoryProfile p;
-  std::string why;
-  EXPECT_FALSE(ComputeTrajectoryProfile(PaperLeg(), CycloidGait(GaitParameters{}), 1e-9, &p, &why));
-  EXPECT_NE(why.find("limit"), std::string::npos) << why;
-  EXPECT_EQ(p.samples(), 0);
-}
-
-// Every written precondition of stability_conditions.h is enforced.
-TEST(SampledChecks, ConditionTermsOfANonScheduleConditionThrow) {
-  ConditionTerms<double> terms;
-  EXPECT_THROW(GetConditionTerms(ConditionId::kA3Lower, 1.0, &terms), std::invalid_argument);
-  ImpedanceSchedule s = PaperSchedule();
-  EXPECT_THROW(ConditionSeries(s, ConditionId::kT1), std::invalid_argument);
-  s.K.sin_coeff.push_back(Matrix3d::Identity());  // 1 cos, 2 sin coefficients
-  EXPECT_THROW(ConditionSeries(s, ConditionId::kC2), std::invalid_argument);
-}
-
-// The harmonics of a schedule are bounded (limits::kMaxScheduleHarmonics).
-TEST(SampledChecks, ScheduleHarmonicsBeyondTheLimitAreInvalid) {
-  ImpedanceSchedule s = PaperSchedule();
-  const int n = limits::kMaxScheduleHarmonics + 1;
-  for (FourierMatrixSeries<double>* a : {&s.H, &s.D, &s.K}) {
-    a->cos_coeff.assign(n, Matrix3d::Zero());
-    a->sin_coeff.assign(n, Matrix3d::Zero());
-  }
-  std::string why;
-  EXPECT_FALSE(IsValidSchedule(s, &why));
-  EXPECT_NE(why.find("limit"), std::string::npos) << why;
-}
-
 }  // namespace
 }  // namespace vic

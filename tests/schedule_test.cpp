@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "test_support.h"
+#include "vic/limits.h"
 #include "vic/numerics.h"
 
 namespace vic {
@@ -370,6 +371,19 @@ TEST(FourierMatrixSeries, JetCoefficientDerivativesAreTheBasisFunctions) {
       EXPECT_EQ(A(1, 1).v, Eigen::Vector3d::Zero()) << n;
     }
   }
+}
+
+// The harmonics of a schedule are bounded (limits::kMaxScheduleHarmonics).
+TEST(Schedule, HarmonicsBeyondTheLimitAreInvalid) {
+  ImpedanceSchedule s = PaperSchedule();
+  const int n = limits::kMaxScheduleHarmonics + 1;
+  for (FourierMatrixSeries<double>* a : {&s.H, &s.D, &s.K}) {
+    a->cos_coeff.assign(n, Matrix3d::Zero());
+    a->sin_coeff.assign(n, Matrix3d::Zero());
+  }
+  std::string why;
+  EXPECT_FALSE(IsValidSchedule(s, &why));
+  EXPECT_NE(why.find("limit"), std::string::npos) << why;
 }
 
 }  // namespace

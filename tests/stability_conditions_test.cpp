@@ -19,6 +19,7 @@
 #include "vic/gait.h"
 #include "vic/leg_dynamics.h"
 #include "vic/leg_model.h"
+#include "vic/limits.h"
 #include "vic/schedule.h"
 
 namespace vic {
@@ -357,6 +358,26 @@ TEST(StabilityConditions, ConditionSetsAndNames) {
   EXPECT_EQ(paper.back(), ConditionId::kC4p);
   EXPECT_STREQ(ConditionName(ConditionId::kA3Lower), "A3.lower");
   EXPECT_STREQ(ConditionName(ConditionId::kC4p), "C4p");
+}
+
+// The trajectory profile is estimated before it is allocated: a gait period
+// of 1e6 s took 15.6 GB before (here the step makes the count huge).
+TEST(StabilityConditions, TrajectoryProfileBeyondTheLimitIsRefusedBeforeAllocating) {
+  TrajectoryProfile p;
+  std::string why;
+  EXPECT_FALSE(ComputeTrajectoryProfile(PaperLeg(), CycloidGait(GaitParameters{}), 1e-9, &p, &why));
+  EXPECT_NE(why.find("limit"), std::string::npos) << why;
+  EXPECT_EQ(p.samples(), 0);
+}
+
+// Every written precondition of stability_conditions.h is enforced.
+TEST(StabilityConditions, ConditionTermsOfANonScheduleConditionThrow) {
+  ConditionTerms<double> terms;
+  EXPECT_THROW(GetConditionTerms(ConditionId::kA3Lower, 1.0, &terms), std::invalid_argument);
+  ImpedanceSchedule s = PaperSchedule();
+  EXPECT_THROW(ConditionSeries(s, ConditionId::kT1), std::invalid_argument);
+  s.K.sin_coeff.push_back(Matrix3d::Identity());  // 1 cos, 2 sin coefficients
+  EXPECT_THROW(ConditionSeries(s, ConditionId::kC2), std::invalid_argument);
 }
 
 }  // namespace
