@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <filesystem>
+#include <system_error>
 
 #include "vic/io/input_error.h"
 #include "vic/io/leg_yaml.h"
@@ -22,7 +23,13 @@ auto ReadInlineOrPath(const YamlNode& node, Read read_inline, Load load_file) {
   if (node.IsScalar()) {
     const std::string path = ResolveIncludePath(node.file(), node.String());
     // Said here, so that the message names the field that refers to it.
-    if (!std::filesystem::exists(path)) {
+    // The error_code form: a name the system refuses (one component over
+    // 255 bytes, say) is an input error, not a filesystem_error thrown out
+    // of the reader (found by fuzzing).
+    std::error_code ec;
+    const bool exists = std::filesystem::exists(path, ec);
+    if (ec) node.Fail("cannot use " + path + " as a file name: " + ec.message());
+    if (!exists) {
       node.Fail("no such file " + path + " (a relative path is taken from this file's directory)");
     }
     return load_file(path);
