@@ -134,8 +134,7 @@ TEST(ScenarioYaml, ErrorsInAnIncludedFileNameThatFile) {
   // is an input error naming the field, not an escaped filesystem_error.
   // Found by fuzzing (fuzz/corpus/scenario_yaml/regression_long_path.yaml).
   WriteText(dir / "run.yaml", "leg: " + kData + "paper_leg.yaml\ncontroller_model: " +
-                                  std::string(300, 'x') + "\ngait: " + kData +
-                                  "paper_gait.yaml\n");
+                                  std::string(300, 'x') + "\ngait: " + kData + "paper_gait.yaml\n");
   ExpectInputError([&] { LoadScenarioYaml(dir / "run.yaml"); },
                    {dir / "run.yaml", "controller_model:", "cannot use", "as a file name"},
                    "a file name too long");
