@@ -21,8 +21,9 @@ namespace vic::io {
 namespace {
 
 // States of a staging slot. kFilling: being registered (the handler skips
-// it); kClaimed: a handler removes (or removed) its folders, the process is
-// ending.
+// it: nothing of it exists yet); kCommitting: its folders being made, or
+// its files moved into place (a signal waits for EndCommit); kClaimed: a
+// handler removes (or removed) its folders, the process is ending.
 enum SlotState : int { kFree, kFilling, kActive, kCommitting, kClaimed };
 
 // The staging folder, then each created folder innermost first, each ended
@@ -194,11 +195,14 @@ int RegisterStaging(const std::string& staging, const std::vector<std::string>& 
       out += p.size() + 1;
     }
     *out = '\0';
-    g_staging[i].state.store(kActive);
+    // Nothing is made yet: a signal waits until it is (StagingCreated).
+    g_staging[i].state.store(kCommitting);
     return i;
   }
   return -1;
 }
+
+void StagingCreated(int slot) { EndCommit(slot, false); }
 
 void UnregisterStaging(int slot) {
   if (slot < 0) return;

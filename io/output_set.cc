@@ -306,41 +306,51 @@ OutputSet::OutputSet(std::vector<OutputFile> files, bool overwrite, std::string 
                               OnlyFilesNamed(folder, names) && !HoldsWorkingDirectory(abs));
   if (whole_folder_) {
     const fs::path parent = abs.parent_path();
-    // Create the missing folders above the destination, remembering them.
+    // The missing folders above the destination, outermost first.
     std::vector<fs::path> missing;
     for (fs::path p = parent; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
       missing.push_back(p);
       if (p == p.parent_path()) break;
     }
     std::reverse(missing.begin(), missing.end());
+    const fs::path staging = parent / ("." + abs.filename().string() + tag);
+    // Registered before anything is made: a signal from here on removes
+    // whatever of it exists (io/interrupt.h).
+    interrupt_slot_ = RegisterStaging(staging.string(), {missing.begin(), missing.end()});
     for (const fs::path& p : missing) {
       if (!fs::create_directory(p, ec) && ec) {
         const std::string why = ec.message();
-        RemoveCreated();
+        AbandonStaging();
         throw InputError(folder_, option_, "cannot create the folder " + p.string() + ": " + why);
       }
       created_.push_back(p.string());
     }
-    const fs::path staging = parent / ("." + abs.filename().string() + tag);
     if (::mkdir(staging.c_str(), 0777) == 0) {
       staging_ = staging.string();
-      interrupt_slot_ = RegisterStaging(staging_, created_);
+      StagingCreated(interrupt_slot_);
       return;
     }
     const std::string why = std::strerror(errno);
-    if (!exists) {
-      RemoveCreated();
-      throw InputError(folder_, option_, "cannot create the output folder: " + why);
-    }
+    AbandonStaging();
+    if (!exists) throw InputError(folder_, option_, "cannot create the output folder: " + why);
     whole_folder_ = false;  // a folder in a read-only parent: stage inside it
   }
   const fs::path staging = folder / tag;
+  interrupt_slot_ = RegisterStaging(staging.string(), {});
   if (::mkdir(staging.c_str(), 0777) != 0) {
-    throw InputError(folder_, option_,
-                     std::string("cannot create files in this folder: ") + std::strerror(errno));
+    const std::string why = std::strerror(errno);
+    AbandonStaging();
+    throw InputError(folder_, option_, "cannot create files in this folder: " + why);
   }
   staging_ = staging.string();
-  interrupt_slot_ = RegisterStaging(staging_, created_);
+  StagingCreated(interrupt_slot_);
+}
+
+void OutputSet::AbandonStaging() {
+  StagingCreated(interrupt_slot_);  // a signal meanwhile ends the run here
+  RemoveCreated();
+  UnregisterStaging(interrupt_slot_);
+  interrupt_slot_ = -1;
 }
 
 void OutputSet::RemoveCreated() {

@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <string>
 #include <thread>
 #include <vector>
@@ -26,6 +27,7 @@
 #include "reduced_design_problem.h"
 #include "test_support.h"
 #include "vic/io/input_error.h"
+#include "vic/io/interrupt.h"
 #include "vic/io/sha256.h"
 
 namespace vic::io {
@@ -209,6 +211,45 @@ TEST(OutputSet, StagedPathsStayInTheStagingFolder) {
   EXPECT_THROW(set.Staged(dir / "elsewhere/run.csv"), std::logic_error);
 }
 
+// SIGTERM at random moments of a process that makes and discards sets for a
+// destination below eight missing folders, so that most moments fall while
+// folders are being made: none of them is ever left. Each staging folder
+// and each created folder is registered before its mkdir (before the fix a
+// signal between the mkdirs and the registration left them, in most of
+// these trials).
+TEST(OutputSet, ASignalWhileTheFoldersAreMadeLeavesNone) {
+  TempDir dir("oset_signal_mkdir");
+  const std::string file = dir / "a/b/c/d/e/f/g/h/out/file.txt";
+  std::mt19937 rng(9);  // the moments: seeded, so a failure repeats
+  std::uniform_int_distribution<int> delay_us(0, 1000);
+  constexpr int kTrials = 300;
+  for (int trial = 0; trial < kTrials; ++trial) {
+    int ready[2];
+    ASSERT_EQ(::pipe(ready), 0);
+    const pid_t child = ::fork();
+    if (child == 0) {
+      // The child is a program of its own here: it installs the handlers.
+      InstallInterruptHandlers();
+      try {
+        if (::write(ready[1], "r", 1) != 1) ::_exit(3);
+        for (;;) OutputSet set({{file}}, false);
+      } catch (...) {
+      }
+      ::_exit(3);
+    }
+    ::close(ready[1]);
+    char byte = 0;
+    ASSERT_EQ(::read(ready[0], &byte, 1), 1);
+    ::close(ready[0]);
+    std::this_thread::sleep_for(std::chrono::microseconds(delay_us(rng)));
+    ::kill(child, SIGTERM);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << "status " << status;
+    ASSERT_EQ(dir.Files(), std::vector<std::string>{}) << "trial " << trial << " left a folder";
+  }
+}
+
 TEST(OutputPrefix, APrefixEndingInASeparatorIsAFolder) {
   EXPECT_EQ(OutputPrefix("so2/", "paper_free"), "so2/paper_free");
   EXPECT_EQ(OutputPrefix("so2", "paper_free"), "so2");
@@ -342,6 +383,27 @@ pid_t Spawn(const std::vector<std::string>& args, const std::string& path_first 
   return pid;
 }
 
+// The moments, as fractions of a whole run, at which the kill tests below
+// signal a `vic design`: `all`, or the comma-separated fractions in the
+// environment variable VIC_TEST_KILL_MOMENTS. scripts/sanitize.sh sets one
+// moment near the commit: under AddressSanitizer each design of these tests
+// costs a minute or more, and what the sanitizers add -- the signal handler,
+// the next run's removal or completion of a dead run's staging -- runs at
+// every moment. Empty if the variable holds anything but such fractions.
+std::vector<double> KillMoments(const std::vector<double>& all) {
+  const char* env = std::getenv("VIC_TEST_KILL_MOMENTS");
+  if (env == nullptr) return all;
+  std::vector<double> moments;
+  for (const char* p = env; *p;) {
+    char* end = nullptr;
+    const double m = std::strtod(p, &end);
+    if (end == p || !(m > 0.0 && m <= 2.0) || (*end != ',' && *end != '\0')) return {};
+    moments.push_back(m);
+    p = *end == ',' ? end + 1 : end;
+  }
+  return moments;
+}
+
 TEST(OutputCli, AKilledDesignLeavesNothingOrTheCompleteSet) {
   TempDir dir("ocli_kill");
   const std::string problem = dir / "problem.yaml";
@@ -362,7 +424,8 @@ TEST(OutputCli, AKilledDesignLeavesNothingOrTheCompleteSet) {
 
   // Kill fresh runs and reruns over a complete set at moments spread over a
   // run, the last ones near its end (where the files are staged and moved).
-  const std::vector<double> moments = {0.05, 0.3, 0.6, 0.85, 0.95, 0.99, 1.0, 1.02};
+  const std::vector<double> moments = KillMoments({0.05, 0.3, 0.6, 0.85, 0.95, 0.99, 1.0, 1.02});
+  ASSERT_FALSE(moments.empty()) << "VIC_TEST_KILL_MOMENTS: expected fractions in (0, 2] and commas";
   int n = 0;
   for (double m : moments) {
     for (bool rerun : {false, true}) {
@@ -474,8 +537,10 @@ TEST(OutputCli, ASigtermedDesignLeavesNothingOrTheCompleteSetAndNoStaging) {
   const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the reduced design failed";
   ASSERT_TRUE(NothingOrComplete(dir / "full"));
+  const std::vector<double> moments = KillMoments({0.1, 0.5, 0.9, 0.97});
+  ASSERT_FALSE(moments.empty()) << "VIC_TEST_KILL_MOMENTS: expected fractions in (0, 2] and commas";
   int signalled = 0, n = 0;
-  for (double m : {0.1, 0.5, 0.9, 0.97}) {
+  for (double m : moments) {
     for (bool rerun : {false, true}) {
       const std::string out = rerun ? dir / "full" : dir / ("fresh" + std::to_string(n++));
       const pid_t child = Spawn(args(out, rerun));
@@ -495,7 +560,9 @@ TEST(OutputCli, ASigtermedDesignLeavesNothingOrTheCompleteSetAndNoStaging) {
       EXPECT_TRUE(NoStaging(dir.str())) << "SIGTERM at " << m << " of a run";
     }
   }
-  EXPECT_GE(signalled, 4) << "most runs should have been interrupted";
+  // Half the runs: the last moments may fall after a run's end.
+  EXPECT_GE(signalled, static_cast<int>(moments.size()))
+      << "most runs should have been interrupted";
 }
 
 }  // namespace

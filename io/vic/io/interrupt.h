@@ -39,10 +39,19 @@ inline constexpr int kInterruptSlots = 16;
 void InstallInterruptHandlers();
 
 /// Registers a staging folder (made absolute here) to remove on a signal,
-/// with the folders the set created for its destination (outermost first;
-/// removed innermost first, each only if empty). Returns the slot, or -1 if
-/// none is free (the folder is then not removed on a signal).
+/// with the folders the set creates for its destination (outermost first;
+/// removed innermost first, each only if empty). Call it before creating any
+/// of them, and StagingCreated(slot) once they are made (or making them
+/// failed): a signal in between waits for StagingCreated, as one during a
+/// commit does, so no folder is made after a handler removed the others and
+/// none is left by a signal between its mkdir and its registration. Returns
+/// the slot, or -1 if none is free (the folders are then not removed on a
+/// signal).
 int RegisterStaging(const std::string& staging, const std::vector<std::string>& created);
+/// The folders of RegisterStaging that could be made exist: a signal from
+/// now on removes them. Carries out a signal that arrived meanwhile, which
+/// ends the process. -1: nothing.
+void StagingCreated(int slot);
 /// The set was discarded or committed: forget the slot (-1: nothing). If a
 /// signal handler is removing the folder at that moment, never returns (the
 /// handler ends the process).

@@ -121,6 +121,9 @@ class OutputSet {
   int interrupt_slot_ = -1;  // interrupt.h: removed on SIGINT/SIGTERM/SIGHUP
 
   void RemoveCreated();
+  // Making the staging folder failed: removes the folders made for it and
+  // forgets its registration.
+  void AbandonStaging();
   std::vector<std::string> CommitFiles();
 };
 
