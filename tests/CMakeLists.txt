@@ -76,3 +76,8 @@ vic_add_test(design_report_test vic_io)
 vic_add_test(design_pareto_test vic_io)
 vic_add_test(pareto_test vic_designer)
 vic_add_test(design_records_test vic_cli_records vic_io vic_designer)
+
+# Labels of single tests (tests/test_labels.cmake), applied by ctest after
+# the discovered tests are defined.
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+                                       ${CMAKE_CURRENT_SOURCE_DIR}/test_labels.cmake)
