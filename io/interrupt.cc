@@ -41,8 +41,13 @@ StagingSlot g_staging[kInterruptSlots];
 constexpr pid_t kSpawning = -1;
 std::atomic<pid_t> g_children[kInterruptSlots];
 std::atomic<int> g_pending{0};  // a signal that waits for a commit
+// Set by the first handler before it looks at the children: a thread that
+// registers a child afterwards sees it and starts none (see
+// RunCapturingOutput), so no child is started behind the handler's back.
+std::atomic<bool> g_ending{false};
 
-static_assert(std::atomic<int>::is_always_lock_free && std::atomic<pid_t>::is_always_lock_free,
+static_assert(std::atomic<int>::is_always_lock_free && std::atomic<pid_t>::is_always_lock_free &&
+                  std::atomic<bool>::is_always_lock_free,
               "the signal handler needs lock-free atomics");
 
 constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
@@ -106,6 +111,7 @@ void RemoveTree(const char* path) {
 // registered child. Returns true if a commit is in progress (the signal
 // must then wait for it).
 bool CleanUp() {
+  g_ending.store(true);  // before the children are read (seq_cst: see RunCapturingOutput)
   for (std::atomic<pid_t>& c : g_children) {
     pid_t pid = c.load();
     // A child being started: its PID is stored within microseconds (at
@@ -253,7 +259,10 @@ int RunCapturingOutput(const std::vector<std::string>& argv, std::string* output
   args.push_back(nullptr);
   // The child is registered before it exists (kSpawning) and its PID
   // stored before this thread can take a signal: a handler on another
-  // thread waits for the PID, so no child outlives an interrupted run.
+  // thread waits for the PID. A handler that had already read this slot
+  // set g_ending before: both are sequentially consistent, so either it
+  // sees kSpawning or this thread sees g_ending and starts nothing. Either
+  // way no child outlives an interrupted run.
   sigset_t block, old_mask;
   sigemptyset(&block);
   for (int s : kSignals) sigaddset(&block, s);
@@ -262,6 +271,10 @@ int RunCapturingOutput(const std::vector<std::string>& argv, std::string* output
   for (int i = 0; i < kInterruptSlots && slot < 0; ++i) {
     pid_t expected = 0;
     if (g_children[i].compare_exchange_strong(expected, kSpawning)) slot = i;
+  }
+  if (g_ending.load()) {
+    if (slot >= 0) g_children[slot].store(0);
+    WaitForTheHandler();  // it ends the process (after the commit it may wait for)
   }
   pid_t pid = 0;
   const int spawned = ::posix_spawnp(&pid, args[0], &actions, &attr, args.data(), environ);

@@ -17,18 +17,23 @@
 #     Search.NeverLosesItsFeasibleStartAndEndsFeasible and three DesignCli
 #     tests, among them the Pareto sweep): 1.5 to 13 min each, about 30 min
 #     together (measured under load in the session before this script ran
-#     in CI). Their code still runs instrumented: the two kill tests below
-#     run `vic design` of the reduced problem whole (with plots and
-#     without), and the search, objective, gradient, certifier and export
-#     tests run its parts.
-#   - The kill tests of `vic design` (OutputCli.AKilledDesign... and
-#     OutputCli.ASigtermedDesign...) signal a run at one moment, 0.9 of a
-#     run (VIC_TEST_KILL_MOMENTS), instead of at 8 and 4 moments: each
-#     moment costs two designs, and the signal handler, the removal of the
-#     staging folders and the next run's clean-up run at every moment.
-# Measured on the 2-core machine, shared with another session's builds
-# (load average 4.7): the tests of this run took 17.6 min (ctest -j2), of
-# which the two kill tests took 11 and 9 min side by side.
+#     in CI). Their code still runs instrumented: the SIGTERM test below
+#     runs `vic design` of the reduced problem whole, with its plots, and
+#     the search, objective, gradient, certifier and export tests run its
+#     parts.
+#   - OutputCli.AKilledDesignLeavesNothingOrTheCompleteSet (SIGKILL; 12 min
+#     here even at one moment). A killed process runs nothing after the
+#     signal that a sanitizer could check; the instrumented code it runs is
+#     two whole designs (as the SIGTERM test does) and the next run's removal
+#     or completion of dead runs' staging, which
+#     OutputSet.RemovesTheStagingOfDeadRunsAndLeavesLiveOnesAlone and
+#     OutputSet.TheNextRunFinishesACommitInterruptedBetweenItsRenames run
+#     under the sanitizers.
+#   - OutputCli.ASigtermedDesign... signals a run at one moment, 0.9 of a
+#     run (VIC_TEST_KILL_MOMENTS), instead of at 4: each moment costs two
+#     designs, and the signal handler, the removal of the staging folders
+#     and the stopping of gnuplot run at every moment.
+# All of them run in the release build's suite (scripts/test.sh).
 # Usage: scripts/sanitize.sh [--all] [extra ctest arguments, e.g. -R OutputSet]
 #   --all: every test, the kill tests at every moment (hours on 2 cores).
 set -euo pipefail
@@ -37,7 +42,7 @@ if [ "${1:-}" = "--all" ]; then
   shift
   subset=()
 else
-  subset=(-LE whole_design)
+  subset=(-LE whole_design -E '^OutputCli[.]AKilledDesignLeavesNothingOrTheCompleteSet$')
   export VIC_TEST_KILL_MOMENTS=0.9
 fi
 scripts/setup.sh

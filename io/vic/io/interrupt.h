@@ -67,7 +67,8 @@ void EndCommit(int slot, bool committed);
 /// Runs `argv` (argv[0] looked up in PATH) with its standard output and
 /// error captured into `output`, registered as a child to stop on a signal.
 /// Returns the wait status (waitpid), or -1 if it could not be started
-/// (`output` then says why).
+/// (`output` then says why). Once a handled signal has arrived, starts
+/// nothing and never returns: the handler ends the process.
 int RunCapturingOutput(const std::vector<std::string>& argv, std::string* output);
 
 }  // namespace vic::io
