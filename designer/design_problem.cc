@@ -62,6 +62,30 @@ bool ScenarioLimits::any() const {
   return out;
 }
 
+const char* GradientMethodName(GradientMethod m) {
+  switch (m) {
+    case GradientMethod::kSlsqp:
+      return "slsqp";
+    case GradientMethod::kMma:
+      return "mma";
+    case GradientMethod::kCcsaq:
+      break;
+  }
+  return "ccsaq";
+}
+
+const char* GradientMethodAlgorithm(GradientMethod m) {
+  switch (m) {
+    case GradientMethod::kSlsqp:
+      return "NLopt LD_SLSQP";
+    case GradientMethod::kMma:
+      return "NLopt LD_MMA";
+    case GradientMethod::kCcsaq:
+      break;
+  }
+  return "NLopt LD_CCSAQ";
+}
+
 bool SearchOptions::IsValid(std::string* error) const {
   auto fail = [&](const std::string& m) {
     if (error) *error = "search." + m;
@@ -75,6 +99,7 @@ bool SearchOptions::IsValid(std::string* error) const {
   if (!count("gradient_evaluations", gradient_evaluations, kMaxGradientEvaluations, "") ||
       !count("random_starts", random_starts, kMaxRandomStarts, "") ||
       !count("local_evaluations", local_evaluations, kMaxLocalEvaluations, "") ||
+      !count("best_point_restarts", best_point_restarts, kMaxBestPointRestarts, "") ||
       !count("threads", threads, kMaxThreads, " (0 = all cores)"))
     return false;
   if (!(std::isfinite(design_dt_s) && design_dt_s >= 0.0))

@@ -66,6 +66,15 @@ std::string RunNlopt(int algorithm, const NloptProblem& problem, const NloptSett
   opt.set_ftol_rel(settings.ftol_rel);
   opt.set_stopval(settings.stop_value);
   if (!settings.initial_step.empty()) opt.set_initial_step(settings.initial_step);
+  const bool ccsa = algorithm == nlopt::LD_MMA || algorithm == nlopt::LD_CCSAQ;
+  if (ccsa && settings.dual_max_evaluations > 0) {
+    // NLopt takes the dual solver's stopping rules from the "local
+    // optimizer" (its algorithm, LD_MMA, is NLopt's default for the dual).
+    nlopt::opt dual(nlopt::LD_MMA, n);
+    dual.set_maxeval(settings.dual_max_evaluations);
+    dual.set_ftol_rel(settings.dual_ftol_rel);
+    opt.set_local_optimizer(dual);
+  }
   for (unsigned i = 0; i < n; ++i) {
     (*x)[i] = std::min(problem.upper[i], std::max(problem.lower[i], (*x)[i]));
   }

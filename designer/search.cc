@@ -14,6 +14,15 @@ namespace {
 
 // A decision variable within this of a bound (normalised) sits on it.
 constexpr double kOnBound = 1e-6;
+// A restart from the best point that improves it by less than this
+// fraction of sqrt(J) ends the restarts.
+constexpr double kRestartGain = 1e-3;
+
+std::string GradientAlgorithm(const SearchInput& in) {
+  return std::string(GradientMethodAlgorithm(in.problem->search.gradient_method)) +
+         ", exact gradients (" + in.objective->DescribeGradient(*in.family) +
+         ", eigenvalue sensitivity)";
+}
 
 std::vector<std::string> Binding(const SearchState& state) {
   const SearchInput& in = state.in();
@@ -89,11 +98,20 @@ SearchResult RunSearch(const SearchInput& in, const ProgressCallback& progress) 
 
   for (std::size_t k = 0; k < repaired.size(); ++k) {
     if (state.OutOfTime() || in.gradient_evaluations <= 0) break;
-    state.BeginStage("gradient from start " + std::to_string(k + 1),
-                     "NLopt LD_SLSQP, exact gradients (" +
-                         in.objective->DescribeGradient(*in.family) + ", eigenvalue sensitivity)");
+    state.BeginStage("gradient from start " + std::to_string(k + 1), GradientAlgorithm(in));
     const std::string stop = GradientStage(&state, repaired[k], in.gradient_evaluations);
     result.stages.push_back(state.EndStage(stop));
+  }
+  for (int r = 0; r < in.best_point_restarts; ++r) {
+    if (state.OutOfTime() || in.gradient_evaluations <= 0 || !state.best().feasible) break;
+    const double before = state.best_objective_m();
+    const std::vector<double> from = state.best().x;
+    state.BeginStage(r == 0 ? std::string("gradient from the best point")
+                            : "gradient from the best point (" + std::to_string(r + 1) + ")",
+                     GradientAlgorithm(in));
+    const std::string stop = GradientStage(&state, from, in.gradient_evaluations);
+    result.stages.push_back(state.EndStage(stop));
+    if (!(state.best_objective_m() < (1.0 - kRestartGain) * before)) break;
   }
   if (in.derivative_free && o.local_evaluations > 0 && !state.OutOfTime()) {
     const std::vector<double> from =

@@ -17,6 +17,12 @@ constexpr double kFeasibilityTarget = -1e-3;
 // Jacobian: about a millisecond).
 constexpr int kFeasibilityEvaluations = 400;
 
+// The dual solve of one LD_CCSAQ / LD_MMA step stops after this many
+// evaluations: NLopt's default of 100000 spent 48 s on one step of the
+// switched baseline's search on the default problem (seed 4); with 1000
+// that step takes a fraction of a second.
+constexpr int kDualEvaluations = 1000;
+
 // The normalised objective of a candidate whose run did not complete: far
 // above every completed one (J of the start is the normalisation).
 constexpr double kFailedRunObjective = 1e3;
@@ -51,6 +57,18 @@ std::vector<LimitIndex> FiniteLimits(const SearchInput& in) {
     }
   }
   return out;
+}
+
+int NloptAlgorithm(GradientMethod m) {
+  switch (m) {
+    case GradientMethod::kSlsqp:
+      return nlopt::LD_SLSQP;
+    case GradientMethod::kMma:
+      return nlopt::LD_MMA;
+    case GradientMethod::kCcsaq:
+      break;
+  }
+  return nlopt::LD_CCSAQ;
 }
 
 double LimitValue(const ScenarioRun& r, int quantity) {
@@ -192,8 +210,9 @@ std::string GradientStage(SearchState* state, const std::vector<double>& x0, int
   settings.max_evaluations = max_evaluations;
   settings.xtol_rel = 1e-6;
   settings.ftol_rel = 1e-6;
+  settings.dual_max_evaluations = kDualEvaluations;
   std::vector<double> x = x0;
-  return RunNlopt(nlopt::LD_SLSQP, p, settings, &x);
+  return RunNlopt(NloptAlgorithm(in.problem->search.gradient_method), p, settings, &x);
 }
 
 std::string DerivativeFreeStage(SearchState* state, const std::vector<double>& x0,

@@ -91,9 +91,17 @@ design::StartGains ReadStart(const YamlNode& node) {
 }
 
 void ReadSearch(const YamlNode& node, design::SearchOptions* o) {
-  node.CheckKeys({"seed", "gradient_evaluations", "random_starts", "local_evaluations", "threads",
-                  "design_dt_s", "max_seconds"});
+  node.CheckKeys({"seed", "gradient_method", "gradient_evaluations", "best_point_restarts",
+                  "random_starts", "local_evaluations", "threads", "design_dt_s", "max_seconds"});
   if (const auto v = node.Optional("seed")) o->seed = v->Unsigned();
+  if (const auto v = node.Optional("gradient_method")) {
+    const std::string m = v->OneOf({"ccsaq", "slsqp", "mma"});
+    o->gradient_method = m == "slsqp" ? design::GradientMethod::kSlsqp
+                         : m == "mma" ? design::GradientMethod::kMma
+                                      : design::GradientMethod::kCcsaq;
+  }
+  if (const auto v = node.Optional("best_point_restarts"))
+    o->best_point_restarts = ReadCount(*v, design::kMaxBestPointRestarts);
   if (const auto v = node.Optional("gradient_evaluations"))
     o->gradient_evaluations = ReadCount(*v, design::kMaxGradientEvaluations);
   if (const auto v = node.Optional("random_starts"))

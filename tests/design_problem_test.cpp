@@ -100,6 +100,8 @@ TEST(DesignProblem, CountsBeyondTheirLimitsAreRefusedByTheLibraryAndTheReader) {
        [](DesignProblem* p) { p->search.threads = kMaxThreads + 1; }},
       {"search: {gradient_evaluations: 100001}\n", "gradient_evaluations",
        [](DesignProblem* p) { p->search.gradient_evaluations = kMaxGradientEvaluations + 1; }},
+      {"search: {best_point_restarts: 101}\n", "best_point_restarts",
+       [](DesignProblem* p) { p->search.best_point_restarts = kMaxBestPointRestarts + 1; }},
       {"search: {local_evaluations: 1000001}\n", "local_evaluations",
        [](DesignProblem* p) { p->search.local_evaluations = kMaxLocalEvaluations + 1; }},
       {"search: {}\nacceptance: {max_tightening_rounds: 11}\n", "max_tightening_rounds",

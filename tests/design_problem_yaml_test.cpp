@@ -32,6 +32,33 @@ TEST(DesignProblem, LoaderNamesTheFieldOfABadValue) {
   EXPECT_THROW(io::ReadDesignProblem(io::YamlNode::LoadString(text, "bad.yaml")), io::InputError);
 }
 
+TEST(DesignProblem, LoaderReadsTheGradientMethodAndNamesTheChoices) {
+  std::string base = vic::testing::kReducedProblem;
+  base = base.substr(0, base.find("search:"));
+  EXPECT_EQ(io::ReadDesignProblem(io::YamlNode::LoadString(base, "m.yaml")).search.gradient_method,
+            GradientMethod::kCcsaq);
+  const std::pair<const char*, GradientMethod> methods[] = {{"ccsaq", GradientMethod::kCcsaq},
+                                                            {"slsqp", GradientMethod::kSlsqp},
+                                                            {"mma", GradientMethod::kMma}};
+  for (const auto& [name, method] : methods) {
+    const DesignProblem p = io::ReadDesignProblem(io::YamlNode::LoadString(
+        base + "search: {gradient_method: " + name + ", best_point_restarts: 3}\n", "m.yaml"));
+    EXPECT_EQ(p.search.gradient_method, method) << name;
+    EXPECT_STREQ(GradientMethodName(method), name);
+    EXPECT_EQ(p.search.best_point_restarts, 3);
+  }
+  try {
+    io::ReadDesignProblem(
+        io::YamlNode::LoadString(base + "search: {gradient_method: bfgs}\n", "m.yaml"));
+    FAIL() << "accepted an unknown gradient method";
+  } catch (const io::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("search.gradient_method"), std::string::npos) << what;
+    for (const char* name : {"ccsaq", "slsqp", "mma"})
+      EXPECT_NE(what.find(name), std::string::npos) << what;
+  }
+}
+
 TEST(DefaultDesignProblem, IsValidAndMakesGainsMatter) {
   const DesignProblem p = io::DefaultDesignProblem();
   std::string why;

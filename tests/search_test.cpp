@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "designer_test_support.h"
@@ -22,8 +23,12 @@ using vic::testing::Profile;
 using vic::testing::ReducedDesignProblem;
 using Jet = ceres::Jet<double, kJacobianLanes>;
 
-TEST(Search, NeverLosesItsFeasibleStartAndEndsFeasible) {
-  const DesignProblem p = ReducedDesignProblem();
+// Every gradient method of SearchOptions: the same properties.
+class Search : public ::testing::TestWithParam<GradientMethod> {};
+
+TEST_P(Search, NeverLosesItsFeasibleStartAndEndsFeasible) {
+  DesignProblem p = ReducedDesignProblem();
+  p.search.gradient_method = GetParam();
   const TrajectoryProfile profile = Profile(p);
   ThreadPool pool(2);
   const ScheduleFamily f(p.family, p.bounds, p.omega_rad_per_s());
@@ -39,6 +44,7 @@ TEST(Search, NeverLosesItsFeasibleStartAndEndsFeasible) {
   in.constraints = &c;
   in.objective = &obj;
   in.starts = {start};
+  in.best_point_restarts = 2;
   in.label = "test";
   int reports = 0;
   const SearchResult r = RunSearch(in, [&](const SearchProgress&) { ++reports; });
@@ -58,7 +64,24 @@ TEST(Search, NeverLosesItsFeasibleStartAndEndsFeasible) {
   for (std::size_t i = 1; i < r.stages.size(); ++i) {
     EXPECT_LE(r.stages[i].objective_after_m, r.stages[i].objective_before_m) << r.stages[i].stage;
   }
+  // The gradient stages name the method they ran, and after the start's
+  // comes at least one from the best point.
+  ASSERT_GE(r.stages.size(), 3u);
+  EXPECT_EQ(r.stages[1].stage, "gradient from start 1");
+  EXPECT_EQ(r.stages[2].stage, "gradient from the best point");
+  EXPECT_LE(r.stages.size(), 4u);
+  for (std::size_t i = 1; i < r.stages.size(); ++i) {
+    EXPECT_EQ(r.stages[i].algorithm.rfind(GradientMethodAlgorithm(GetParam()), 0), 0u)
+        << r.stages[i].algorithm;
+  }
 }
+
+INSTANTIATE_TEST_SUITE_P(Methods, Search,
+                         ::testing::Values(GradientMethod::kCcsaq, GradientMethod::kSlsqp,
+                                           GradientMethod::kMma),
+                         [](const ::testing::TestParamInfo<GradientMethod>& i) {
+                           return std::string(GradientMethodName(i.param));
+                         });
 
 }  // namespace
 }  // namespace vic::design

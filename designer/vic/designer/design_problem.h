@@ -43,6 +43,7 @@ inline constexpr int kMaxTighteningRounds = 10;         ///< acceptance.max_tigh
 inline constexpr int kMaxGradientEvaluations = 100000;  ///< search.gradient_evaluations
 inline constexpr int kMaxRandomStarts = 1000;           ///< search.random_starts
 inline constexpr int kMaxLocalEvaluations = 1000000;    ///< search.local_evaluations
+inline constexpr int kMaxBestPointRestarts = 100;       ///< search.best_point_restarts
 inline constexpr int kMaxThreads = 1024;                ///< search.threads
 
 /// Shape of every coefficient matrix of H, D and K.
@@ -156,15 +157,35 @@ struct StartGains {
   double alpha_per_s = 5.0;
 };
 
+/// NLopt's gradient-based method of the search's gradient stages. All three
+/// take the exact gradients of the objective, the conditions and the limits;
+/// docs/design.md compares them on the default problem.
+enum class GradientMethod {
+  kCcsaq,  ///< NLopt LD_CCSAQ: conservative convex separable quadratic approximations (the default)
+  kSlsqp,  ///< NLopt LD_SLSQP: sequential quadratic programming, quasi-Newton
+  kMma,    ///< NLopt LD_MMA: the method of moving asymptotes
+};
+
+/// "ccsaq", "slsqp", "mma": the names of search.gradient_method.
+const char* GradientMethodName(GradientMethod m);
+/// The NLopt algorithm, as a report names it ("NLopt LD_CCSAQ").
+const char* GradientMethodAlgorithm(GradientMethod m);
+
 /// How the search runs (designer.h, search.h).
 struct SearchOptions {
   /// Seed of every random choice (the random starts); a seed gives one
   /// result, whatever the thread count.
   std::uint64_t seed = 1;
-  /// Gradient evaluations of the LD_SLSQP stage from each start (each one
-  /// simulation of every scenario on Jets: about (variables / 4) times the
-  /// cost of a plain simulation). 0 skips the stage.
+  /// The method of the gradient stages.
+  GradientMethod gradient_method = GradientMethod::kCcsaq;
+  /// Gradient evaluations of the gradient stage from each start (each one
+  /// the objective's gradient over every scenario: an adjoint or a
+  /// forward-mode pass, docs/design.md gives the costs). 0 skips the stage.
   int gradient_evaluations = 30;
+  /// Gradient stages from the best point once every start has had its own,
+  /// each with gradient_evaluations and a fresh local model; they end at the
+  /// first that does not improve the best point by 0.1 %.
+  int best_point_restarts = 1;
   /// Seeded starts added around the first start of each family's search.
   int random_starts = 2;
   /// Derivative-free polish (NLopt LN_COBYLA) after the gradient stage:

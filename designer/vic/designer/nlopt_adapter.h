@@ -34,6 +34,14 @@ struct NloptSettings {
   std::vector<double> initial_step;
   /// Stop as soon as f <= this (-inf: never).
   double stop_value = -std::numeric_limits<double>::infinity();
+  /// LD_MMA and LD_CCSAQ solve a dual problem at every step, by default to
+  /// a relative tolerance of 1e-14 within 100000 evaluations (NLopt's
+  /// defaults), which on a problem with a few hundred near-active
+  /// constraints can take a minute for one step. When positive, the dual
+  /// solve stops at this many evaluations or dual_ftol_rel, whichever
+  /// comes first. Other algorithms ignore both.
+  int dual_max_evaluations = 0;
+  double dual_ftol_rel = 1e-14;
 };
 
 /// Runs `algorithm` (an nlopt::algorithm value, e.g. nlopt::LD_SLSQP) from

@@ -7,13 +7,16 @@
 //    and SearchInput::random_starts seeded points around the first one;
 //    a start that fails the cheap constraints (conditions, Assumption 3) is
 //    first repaired by the feasibility stage (no simulation).
-//  - from each start: NLopt LD_SLSQP with exact gradients: of the objective
+//  - from each start: a gradient-based NLopt method (SearchOptions::
+//    gradient_method, LD_CCSAQ by default) with exact gradients: of the objective
 //    through the templated simulator (TrackingObjective::Gradient: the
 //    adjoint of the control loop, or forward-mode automatic differentiation
 //    for small families and continuous control), of the condition margins by
 //    eigenvalue sensitivity d lambda = v^T dS v through a soft minimum over
 //    each run of samples (design_constraints.h), of the scenario limits by
 //    differentiating each run's maximum where it occurs.
+//  - SearchInput::best_point_restarts more gradient stages from the best
+//    point, each with a fresh local model, until one gains less than 0.1 %.
 //  - optionally (SearchOptions::local_evaluations > 0) a derivative-free
 //    polish (NLopt LN_COBYLA) from the best point.
 //  - if nothing feasible was found, the constraints, limits and bounds
@@ -70,8 +73,10 @@ struct SearchInput {
   /// within +-random_spread of its range, clipped to the box).
   int random_starts = 0;
   double random_spread = 0.25;
-  /// Gradient evaluations of the LD_SLSQP stage from each start.
+  /// Gradient evaluations of the gradient stage from each start.
   int gradient_evaluations = 40;
+  /// Gradient stages from the best point after the starts' (SearchOptions).
+  int best_point_restarts = 0;
   /// Run the derivative-free polish when SearchOptions::local_evaluations > 0.
   bool derivative_free = true;
   std::string label;  ///< for progress reports

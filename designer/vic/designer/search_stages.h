@@ -18,7 +18,8 @@ namespace vic::design {
 /// returns why the stage stopped.
 std::string FeasibilityStage(SearchState* state, std::vector<double>* x);
 
-/// NLopt LD_SLSQP on J(x) / J(start) subject to the cheap constraints (exact
+/// The problem's gradient method (SearchOptions::gradient_method: NLopt
+/// LD_CCSAQ by default) on J(x) / J(start) subject to the cheap constraints (exact
 /// Jacobian: Jets through the conditions, d lambda = v^T dS v) and the
 /// scenario limits (the derivative of each run's maximum, at the step where
 /// it occurs), with the exact gradient of J through the simulator

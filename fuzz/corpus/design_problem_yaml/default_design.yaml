@@ -55,12 +55,13 @@ gait:
 # with 4 harmonics, diagonal coefficients; alpha constant: 9 (2 N + 1) + 1 =
 # 82 decision variables. One harmonic cannot tell a 0.25 s swing from the
 # stance (its shortest feature is half a period); 4 resolve about 1/8 of the
-# cycle. Options and their cost (each variable is one forward-mode lane of
-# the gradient, so the search's cost grows about linearly with the count):
+# cycle. Options and their cost (the gradient is an adjoint of the control
+# loop: 6 Jet passes per scenario for any diagonal family, 8 for a full one,
+# so more harmonics cost little more per evaluation; docs/design.md):
 #   harmonics: N     9 (2N + 1) + 1 variables diagonal (N = 1: 28, 2: 46,
 #                    4: 82, 8: 154); 0 = constant gains
 #   structure: full  symmetric coefficients, 18 (2N + 1) + 1 variables
-#                    (N = 4: 163): coupling between axes, twice the cost
+#                    (N = 4: 163): coupling between axes
 family:
   harmonics: 4
   structure: diagonal
@@ -158,7 +159,9 @@ scenarios:
 
 search:
   seed: 1
-  gradient_evaluations: 30  # NLopt LD_SLSQP from each start, exact gradients
+  gradient_method: ccsaq    # NLopt LD_CCSAQ (or slsqp, mma: docs/design.md compares them)
+  gradient_evaluations: 30  # from each start, exact gradients
+  best_point_restarts: 1    # then from the best point once more, with a fresh local model
   random_starts: 2          # seeded starts besides the default and the baselines
   local_evaluations: 0      # NLopt LN_COBYLA polish afterwards (0 = none)
   design_dt_s: 1.0e-3       # the search's step (validation uses each scenario's dt_s)
