@@ -55,7 +55,23 @@ TEST(FormatNumber, FormatExactReadsBackAsTheSameDouble) {
     const double v = std::ldexp(u(rng), exponent(rng));
     const std::string text = FormatExact(v);
     EXPECT_EQ(std::strtod(text.c_str(), nullptr), v) << text;
+    // And beyond FormatNumber's 6 digits it is the shortest: one
+    // significant digit fewer does not read back.
+    const std::string mantissa = text.substr(0, text.find('e'));
+    std::size_t first = mantissa.find_first_not_of("-0.");
+    int digits = 0;
+    for (std::size_t i = first; i < mantissa.size(); ++i)
+      digits += mantissa[i] >= '0' && mantissa[i] <= '9';
+    if (digits > 6) {
+      char shorter[320];
+      std::snprintf(shorter, sizeof shorter, "%.*g", digits - 1, v);
+      EXPECT_NE(std::strtod(shorter, nullptr), v) << text << " -> " << shorter;
+    }
   }
+  EXPECT_EQ(FormatExact(333.3), "333.3");
+  EXPECT_EQ(FormatExact(0.1), "0.1");
+  EXPECT_EQ(FormatExact(500.0), "500");
+  EXPECT_EQ(FormatExact(-2.5e-300), "-2.5e-300");
   // And a value the default rounds does not survive it (the test can fail).
   const double third = 1.0 / 3.0;
   EXPECT_NE(std::strtod(FormatNumber(third).c_str(), nullptr), third);

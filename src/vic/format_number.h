@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 namespace vic {
@@ -19,7 +20,17 @@ inline std::string FormatNumber(double v, const char* printf_format = "%.6g") {
   return buffer;
 }
 
-/// `v` with 17 significant digits, which read back as the same double.
-inline std::string FormatExact(double v) { return FormatNumber(v, "%.17g"); }
+/// `v` with as many significant digits as it needs to read back as the
+/// same double, and at least the 6 of FormatNumber: 333.3 prints "333.3",
+/// not "333.30000000000001", 500 prints "500", and 1/3 all 17 digits.
+inline std::string FormatExact(double v) {
+  if (!std::isfinite(v)) return FormatNumber(v);
+  char buffer[320];  // "%.17g" needs at most 24; the rest quiets -Wformat-truncation
+  for (int digits = 6; digits < 17; ++digits) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
+    if (std::strtod(buffer, nullptr) == v) return buffer;
+  }
+  return FormatNumber(v, "%.17g");
+}
 
 }  // namespace vic
