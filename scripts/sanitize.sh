@@ -13,13 +13,14 @@
 # What CI's run (this script without --all) leaves out, and why: one whole
 # design of the reduced test problem takes about 3 min here under these
 # sanitizers, and a few tests run many of them.
-#   - The 7 tests labelled whole_design (tests/test_labels.cmake: Design.*,
-#     Search.NeverLosesItsFeasibleStartAndEndsFeasible and three DesignCli
-#     tests, among them the Pareto sweep): 1.5 to 13 min each, about 30 min
-#     together (measured under load in the session before this script ran
-#     in CI). Their code still runs instrumented: the SIGTERM test below
-#     runs `vic design` of the reduced problem whole, with its plots, and
-#     the search, objective, gradient, certifier and export tests run its
+#   - The 9 tests labelled whole_design (tests/test_labels.cmake: Design.*,
+#     Search.NeverLosesItsFeasibleStartAndEndsFeasible once per gradient
+#     method, three DesignCli tests, among them the Pareto sweep): 1.5 to
+#     13 min each, about 30 min together when there were 7 (measured under
+#     load in the session before this script ran in CI). Their code still
+#     runs instrumented: the SIGTERM test below runs `vic design` of the
+#     reduced problem whole, with its plots, and the optimiser-adapter,
+#     objective, gradient, certifier, acceptance and export tests run its
 #     parts.
 #   - OutputCli.AKilledDesignLeavesNothingOrTheCompleteSet (SIGKILL; 12 min
 #     here even at one moment). A killed process runs nothing after the
