@@ -41,7 +41,8 @@
 # 9.9 min (ctest -j2; no sanitizer report), about 22 min in all. The SIGKILL
 # test alone took 12 min at one moment.
 # Usage: scripts/sanitize.sh [--all] [extra ctest arguments, e.g. -R OutputSet]
-#   --all: every test, the kill tests at every moment (hours on 2 cores).
+#   --all: every test, the kill tests at every moment (never timed whole:
+#   the left-out tests add far more than this run costs).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ "${1:-}" = "--all" ]; then
