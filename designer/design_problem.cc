@@ -62,28 +62,41 @@ bool ScenarioLimits::any() const {
   return out;
 }
 
-const char* GradientMethodName(GradientMethod m) {
-  switch (m) {
-    case GradientMethod::kSlsqp:
-      return "slsqp";
-    case GradientMethod::kMma:
-      return "mma";
-    case GradientMethod::kCcsaq:
-      break;
+namespace {
+
+// Each gradient method's YAML name and its NLopt algorithm, as reports name it.
+struct GradientMethodNames {
+  GradientMethod method;
+  const char* name;
+  const char* algorithm;
+};
+constexpr GradientMethodNames kGradientMethodNames[] = {
+    {GradientMethod::kCcsaq, "ccsaq", "NLopt LD_CCSAQ"},
+    {GradientMethod::kSlsqp, "slsqp", "NLopt LD_SLSQP"},
+    {GradientMethod::kMma, "mma", "NLopt LD_MMA"},
+};
+
+const GradientMethodNames& NamesOf(GradientMethod m) {
+  for (const GradientMethodNames& n : kGradientMethodNames) {
+    if (n.method == m) return n;
   }
-  return "ccsaq";
+  return kGradientMethodNames[0];
 }
 
-const char* GradientMethodAlgorithm(GradientMethod m) {
-  switch (m) {
-    case GradientMethod::kSlsqp:
-      return "NLopt LD_SLSQP";
-    case GradientMethod::kMma:
-      return "NLopt LD_MMA";
-    case GradientMethod::kCcsaq:
-      break;
+}  // namespace
+
+const char* GradientMethodName(GradientMethod m) { return NamesOf(m).name; }
+
+const char* GradientMethodAlgorithm(GradientMethod m) { return NamesOf(m).algorithm; }
+
+bool ParseGradientMethod(const std::string& name, GradientMethod* out) {
+  for (const GradientMethodNames& n : kGradientMethodNames) {
+    if (name == n.name) {
+      *out = n.method;
+      return true;
+    }
   }
-  return "NLopt LD_CCSAQ";
+  return false;
 }
 
 bool SearchOptions::IsValid(std::string* error) const {

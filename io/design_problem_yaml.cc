@@ -4,6 +4,8 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "vic/gain_table.h"
 #include "vic/io/input_error.h"
@@ -95,10 +97,10 @@ void ReadSearch(const YamlNode& node, design::SearchOptions* o) {
                   "random_starts", "local_evaluations", "threads", "design_dt_s", "max_seconds"});
   if (const auto v = node.Optional("seed")) o->seed = v->Unsigned();
   if (const auto v = node.Optional("gradient_method")) {
-    const std::string m = v->OneOf({"ccsaq", "slsqp", "mma"});
-    o->gradient_method = m == "slsqp" ? design::GradientMethod::kSlsqp
-                         : m == "mma" ? design::GradientMethod::kMma
-                                      : design::GradientMethod::kCcsaq;
+    std::vector<std::string> names;
+    for (design::GradientMethod m : design::kGradientMethods)
+      names.push_back(design::GradientMethodName(m));
+    design::ParseGradientMethod(v->OneOf(names), &o->gradient_method);
   }
   if (const auto v = node.Optional("best_point_restarts"))
     o->best_point_restarts = ReadCount(*v, design::kMaxBestPointRestarts);

@@ -45,6 +45,9 @@ TEST(DesignProblem, LoaderReadsTheGradientMethodAndNamesTheChoices) {
         base + "search: {gradient_method: " + name + ", best_point_restarts: 3}\n", "m.yaml"));
     EXPECT_EQ(p.search.gradient_method, method) << name;
     EXPECT_STREQ(GradientMethodName(method), name);
+    GradientMethod parsed = GradientMethod::kCcsaq;
+    EXPECT_TRUE(ParseGradientMethod(name, &parsed));
+    EXPECT_EQ(parsed, method);
     EXPECT_EQ(p.search.best_point_restarts, 3);
   }
   try {

@@ -166,8 +166,13 @@ enum class GradientMethod {
   kMma,    ///< NLopt LD_MMA: the method of moving asymptotes
 };
 
+/// Every gradient method, the default first.
+inline constexpr GradientMethod kGradientMethods[] = {GradientMethod::kCcsaq,
+                                                      GradientMethod::kSlsqp, GradientMethod::kMma};
 /// "ccsaq", "slsqp", "mma": the names of search.gradient_method.
 const char* GradientMethodName(GradientMethod m);
+/// The method of a name GradientMethodName gives; false for any other.
+bool ParseGradientMethod(const std::string& name, GradientMethod* out);
 /// The NLopt algorithm, as a report names it ("NLopt LD_CCSAQ").
 const char* GradientMethodAlgorithm(GradientMethod m);
 
