@@ -43,16 +43,20 @@ double SimulatedSeconds(const DesignProblem& p) {
 void BM_DefaultObjective(benchmark::State& state) {
   const DesignProblem& p = Problem();
   vic::design::ThreadPool pool(static_cast<int>(state.range(0)));
-  const vic::design::TrackingObjective objective(p, p.search.design_dt_s, &pool);
+  // range(1): the step in units of the problem's design step (1 or 2).
+  const double dt = p.search.design_dt_s * static_cast<double>(state.range(1));
+  const vic::design::TrackingObjective objective(p, dt, &pool);
   const vic::ImpedanceSchedule s = Start(p);
   for (auto _ : state) benchmark::DoNotOptimize(objective.Evaluate(s));
   state.SetItemsProcessed(state.iterations() * static_cast<long>(p.scenarios.size()));
   state.counters["sim_s_per_s"] = benchmark::Counter(
       SimulatedSeconds(p) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-  state.SetLabel("design dt " + std::to_string(p.search.design_dt_s) + " s, threads " +
-                 std::to_string(state.range(0)));
+  state.SetLabel("dt " + std::to_string(dt) + " s, threads " + std::to_string(state.range(0)));
 }
-BENCHMARK(BM_DefaultObjective)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_DefaultObjective)
+    ->ArgsProduct({{1, 2}, {1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // The same at the scenarios' own step (validation, 1e-4 s).
 void BM_DefaultValidationRun(benchmark::State& state) {
@@ -137,6 +141,30 @@ void BM_CheapConstraints(benchmark::State& state) {
                  (with_jacobian ? ", with Jacobian" : ""));
 }
 BENCHMARK(BM_CheapConstraints)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+// What the chain-rule Jacobian above replaced: forward-mode Jets through the
+// whole sample pass, kJacobianLanes variables at a time (the tests' reference).
+void BM_CheapConstraintsForwardModeJacobian(benchmark::State& state) {
+  const DesignProblem& p = Problem();
+  vic::TrajectoryProfile profile;
+  vic::ComputeTrajectoryProfile(p.leg, vic::CycloidGait(p.gait), p.trajectory_step_s, &profile,
+                                nullptr);
+  const vic::design::ScheduleFamily family(p.family, p.bounds, p.omega_rad_per_s());
+  const vic::design::DesignConstraints c(p, family, profile, p.design_samples,
+                                         vic::design::ExtraMargins{});
+  std::vector<double> x;
+  family.Encode(Start(p), &x, nullptr);
+  using Jet = ceres::Jet<double, vic::design::kJacobianLanes>;
+  std::vector<Jet> xj(family.size()), gj(c.size());
+  for (auto _ : state) {
+    for (int chunk = 0; chunk * vic::design::kJacobianLanes < family.size(); ++chunk) {
+      vic::SeedJetChunk<vic::design::kJacobianLanes>(x.data(), family.size(), chunk, xj.data());
+      c.Evaluate<Jet>(family.Decode<Jet>(xj.data()), gj.data());
+    }
+    benchmark::DoNotOptimize(gj);
+  }
+}
+BENCHMARK(BM_CheapConstraintsForwardModeJacobian)->Unit(benchmark::kMicrosecond);
 
 // The default problem's ground scenario (2 s at the design step) on
 // ceres::Jet<double, N>: the cost per derivative lane sets kJacobianLanes.

@@ -2,10 +2,12 @@
 
 #include <ceres/jet.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "vic/check.h"
 #include "vic/designer/autodiff.h"
@@ -53,6 +55,33 @@ class SoftMin {
   int count_ = 0;
   T min_ = T(0.0), sum_ = T(0.0);
 };
+
+// lambda_min of the symmetric S and its unit eigenvector v, as
+// SmallestEigenvalue() picks them: the first smallest diagonal entry's axis
+// when S is diagonal (then d lambda = dS_ii), else the eigen-solver's.
+// Returns v^T S v, the value whose derivative v^T dS v is.
+double MinEigenpair(const Matrix3d& S, Vector3d* v) {
+  if (S(0, 1) == 0.0 && S(0, 2) == 0.0 && S(1, 2) == 0.0) {
+    int i = 0;
+    S.diagonal().minCoeff(&i);
+    *v = Vector3d::Unit(i);
+    return S(i, i);
+  }
+  Eigen::SelfAdjointEigenSolver<Matrix3d> eig;
+  eig.computeDirect(S);
+  *v = eig.eigenvectors().col(0);
+  return v->dot(S * *v);
+}
+
+// d softmin(m) / d m_j = exp(-beta (m_j - min m)) / sum_i exp(-beta (m_i -
+// min m)): the soft minimum's weights, which sum to 1.
+void SoftMinWeights(const std::vector<double>& m, double beta, std::vector<double>* w) {
+  const double lo = *std::min_element(m.begin(), m.end());
+  w->resize(m.size());
+  double sum = 0.0;
+  for (std::size_t j = 0; j < m.size(); ++j) sum += ((*w)[j] = std::exp(-beta * (m[j] - lo)));
+  for (double& x : *w) x /= sum;
+}
 
 }  // namespace
 
@@ -155,22 +184,190 @@ void DesignConstraints::Evaluate(const double* x, double* g) const { Evaluate(x,
 void DesignConstraints::Evaluate(const double* x, double* g, double* jacobian) const {
   const int halves = family_.switched() ? 2 : 1;
   const int n = family_.size(), m = family_.schedule_size();
-  for (int h = 0; h < halves; ++h) {
-    Evaluate<double>(family_.Decode<double>(x + h * m), g + h * per_schedule_);
-  }
-  if (jacobian == nullptr) return;
-  std::fill(jacobian, jacobian + static_cast<std::size_t>(size()) * n, 0.0);
+  if (jacobian) std::fill(jacobian, jacobian + static_cast<std::size_t>(size()) * n, 0.0);
   using Jet = ceres::Jet<double, kJacobianLanes>;
-  std::vector<Jet> xj(m), gj(per_schedule_);
+  const int nc = CoefficientCount();
+  // dg/dC, rows of nc (reused: a search evaluates this thousands of times).
+  thread_local std::vector<double> gbar;
+  // dC/dx of one variable: its non-zero (coefficient, derivative) pairs. A
+  // variable moves a few coefficients only (a mean's log-scale entry moves
+  // that entry of every basis function, a harmonic's one coefficient).
+  std::vector<std::pair<int, double>> column;
+  std::vector<Jet> xj(m);
   for (int h = 0; h < halves; ++h) {
+    const double* xh = x + h * m;
+    const ImpedanceSchedule s = family_.Decode<double>(xh);
+    Evaluate<double>(s, g + h * per_schedule_);
+    if (jacobian == nullptr) continue;
+    gbar.assign(static_cast<std::size_t>(per_schedule_) * nc, 0.0);
+    CoefficientGradient(s, gbar.data());
+    // dC/dx by one decode per kJacobianLanes variables (no sample pass),
+    // then dg/dx_col = sum over its coefficients of dg/dC dC/dx_col.
     for (int c = 0; c * kJacobianLanes < m; ++c) {
-      SeedJetChunk<kJacobianLanes>(x + h * m, m, c, xj.data());
-      Evaluate<Jet>(family_.Decode<Jet>(xj.data()), gj.data());
-      for (int i = 0; i < per_schedule_; ++i) {
-        double* row = jacobian + static_cast<std::size_t>(h * per_schedule_ + i) * n + h * m;
-        for (int l = 0; l < kJacobianLanes && c * kJacobianLanes + l < m; ++l)
-          row[c * kJacobianLanes + l] = gj[i].v[l];
+      SeedJetChunk<kJacobianLanes>(xh, m, c, xj.data());
+      const ImpedanceScheduleT<Jet> sj = family_.Decode<Jet>(xj.data());
+      const FourierMatrixSeries<Jet>* series[3] = {&sj.H, &sj.D, &sj.K};
+      for (int l = 0; l < kJacobianLanes && c * kJacobianLanes + l < m; ++l) {
+        column.clear();
+        for (int a = 0; a < 3; ++a) {
+          const FourierMatrixSeries<Jet>& A = *series[a];
+          for (int b = 0; b <= 2 * family_.harmonics(); ++b) {
+            const Mat3<Jet>& C =
+                b == 0 ? A.constant : (b % 2 ? A.cos_coeff[(b - 1) / 2] : A.sin_coeff[b / 2 - 1]);
+            for (int i = 0; i < 3; ++i) {
+              for (int j = 0; j < 3; ++j) {
+                if (C(i, j).v[l] != 0.0)
+                  column.push_back({CoefficientIndex(a, b, i, j), C(i, j).v[l]});
+              }
+            }
+          }
+        }
+        if (sj.alpha.v[l] != 0.0) column.push_back({nc - 1, sj.alpha.v[l]});
+        const int col = h * m + c * kJacobianLanes + l;
+        for (int r = 0; r < per_schedule_; ++r) {
+          const double* row = gbar.data() + static_cast<std::size_t>(r) * nc;
+          double sum = 0.0;
+          for (const auto& [index, d] : column) sum += row[index] * d;
+          jacobian[static_cast<std::size_t>(h * per_schedule_ + r) * n + col] = sum;
+        }
       }
+    }
+  }
+}
+
+int DesignConstraints::CoefficientCount() const {
+  return 3 * (2 * family_.harmonics() + 1) * 9 + 1;
+}
+
+void DesignConstraints::CoefficientGradient(const ImpedanceSchedule& s, double* gbar) const {
+  const int nc = CoefficientCount();
+  const int N = family_.harmonics();
+  const int B = 2 * N + 1;
+  const double w = family_.omega_rad_per_s();
+  VIC_DEMAND(s.H.harmonics() == N && s.D.harmonics() == N && s.K.harmonics() == N,
+             "CoefficientGradient takes a schedule of the family");
+  // The conditions' weights as functions of alpha (one derivative lane).
+  using AlphaJet = ceres::Jet<double, 1>;
+  const AlphaJet alpha(s.alpha, 0);
+  // d A^(order)(t_j) / d(coefficient of basis b), for the table's row j.
+  std::vector<double> basis(B);
+  auto fill_basis = [&](const TrigTable& table, int j, int order) {
+    basis[0] = order == 0 ? 1.0 : 0.0;
+    for (int k = 1; k <= N; ++k) {
+      const double c = table.c[j * N + k - 1], sn = table.s[j * N + k - 1], kw = k * w;
+      if (order == 0) {
+        basis[2 * k - 1] = c;
+        basis[2 * k] = sn;
+      } else if (order == 1) {
+        basis[2 * k - 1] = -kw * sn;
+        basis[2 * k] = kw * c;
+      } else {
+        basis[2 * k - 1] = -kw * kw * c;
+        basis[2 * k] = -kw * kw * sn;
+      }
+    }
+  };
+  // row += f (basis x v v^T) on matrix a's coefficients.
+  auto add_outer = [&](double* row, int a, double f, const Vector3d& v) {
+    for (int b = 0; b < B; ++b) {
+      const double fb = f * basis[b];
+      if (fb == 0.0) continue;
+      for (int i = 0; i < 3; ++i) {
+        if (v(i) == 0.0) continue;
+        for (int j = 0; j < 3; ++j) row[CoefficientIndex(a, b, i, j)] += fb * v(i) * v(j);
+      }
+    }
+  };
+  const int n_groups = static_cast<int>(group_begin_.size()) - 1;
+  const int n_cond = static_cast<int>(conditions_.size());
+  std::vector<ScheduleState<double>> states;
+  std::vector<double> margins, weights;
+  std::vector<Vector3d> vectors;
+  for (int gi = 0; gi < n_groups; ++gi) {
+    states.clear();
+    for (int j = group_begin_[gi]; j < group_begin_[gi + 1]; ++j) {
+      ScheduleState<double> x;
+      ResetScheduleState(s, &x);
+      for (int k = 0; k < N; ++k) {
+        AddScheduleHarmonic(s, k + 1, design_table_.c[j * N + k], design_table_.s[j * N + k], &x);
+      }
+      states.push_back(x);
+    }
+    for (int ci = 0; ci < n_cond; ++ci) {
+      const ConditionId id = conditions_[ci];
+      const int k = ci * n_groups + gi;
+      double* row = gbar + static_cast<std::size_t>(k) * nc;
+      ConditionTerms<AlphaJet> terms;
+      const int n_terms = GetConditionTerms(id, alpha, &terms);
+      margins.clear();
+      vectors.clear();
+      for (const ScheduleState<double>& x : states) {
+        Vector3d v;
+        margins.push_back(MinEigenpair(ConditionMatrix(id, x, s.alpha), &v));
+        vectors.push_back(v);
+      }
+      SoftMinWeights(margins, kSoftMinSharpness / info_[k].scale, &weights);
+      for (std::size_t q = 0; q < states.size(); ++q) {
+        const int j = group_begin_[gi] + static_cast<int>(q);
+        const double f = -weights[q] / info_[k].scale;  // dg / d m_j
+        const Vector3d& v = vectors[q];
+        const ScheduleState<double>& x = states[q];
+        for (int t = 0; t < n_terms; ++t) {
+          const ConditionTerm<AlphaJet>& term = terms[t];
+          if (term.matrix == ScheduleMatrix::kIdentity) {
+            row[nc - 1] += f * term.weight.v[0];  // v^T I v = 1
+            continue;
+          }
+          const int a = static_cast<int>(term.matrix);
+          const Matrix3d& A = a == 0   ? (term.order == 0   ? x.H
+                                          : term.order == 1 ? x.H_dot
+                                                            : x.H_ddot)
+                              : a == 1 ? (term.order == 0 ? x.D : x.D_dot)
+                                       : (term.order == 0 ? x.K : x.K_dot);
+          row[nc - 1] += f * term.weight.v[0] * v.dot(A * v);
+          fill_basis(design_table_, j, term.order);
+          add_outer(row, a, f * term.weight.a, v);
+        }
+      }
+    }
+  }
+  // C1: g = -(alpha - eps - extra) / scale.
+  int k = n_cond * n_groups;
+  gbar[static_cast<std::size_t>(k) * nc + nc - 1] = -1.0 / info_[k].scale;
+  ++k;
+  // Assumption 3: lower = lambda_min(H) - ..., upper = ... - lambda_max(H),
+  // lambda_max(H) = -lambda_min(-H) as LargestEigenvalue().
+  const int n_pg = static_cast<int>(profile_group_begin_.size()) - 1;
+  std::vector<double> upper_margins, upper_weights;
+  std::vector<Vector3d> upper_vectors;
+  for (int gi = 0; gi < n_pg; ++gi) {
+    const int lower_k = k + gi, upper_k = k + n_pg + gi;
+    margins.clear();
+    vectors.clear();
+    upper_margins.clear();
+    upper_vectors.clear();
+    for (int j = profile_group_begin_[gi]; j < profile_group_begin_[gi + 1]; ++j) {
+      Matrix3d H = s.H.constant;
+      for (int q = 0; q < N; ++q) {
+        H += profile_table_.c[j * N + q] * s.H.cos_coeff[q] +
+             profile_table_.s[j * N + q] * s.H.sin_coeff[q];
+      }
+      Vector3d v, u;
+      // The margins up to a constant (eps, extra), which the weights ignore.
+      margins.push_back(MinEigenpair(H, &v) - profile_.me_min_kg[j]);
+      vectors.push_back(v);
+      upper_margins.push_back(profile_.me_max_kg[j] + MinEigenpair(Matrix3d(-H), &u));
+      upper_vectors.push_back(u);
+    }
+    SoftMinWeights(margins, kSoftMinSharpness / info_[lower_k].scale, &weights);
+    SoftMinWeights(upper_margins, kSoftMinSharpness / info_[upper_k].scale, &upper_weights);
+    double* lower_row = gbar + static_cast<std::size_t>(lower_k) * nc;
+    double* upper_row = gbar + static_cast<std::size_t>(upper_k) * nc;
+    for (std::size_t q = 0; q < margins.size(); ++q) {
+      fill_basis(profile_table_, profile_group_begin_[gi] + static_cast<int>(q), 0);
+      add_outer(lower_row, 0, -weights[q] / info_[lower_k].scale, vectors[q]);
+      // d upper = -u^T dH u.
+      add_outer(upper_row, 0, upper_weights[q] / info_[upper_k].scale, upper_vectors[q]);
     }
   }
 }

@@ -146,6 +146,72 @@ TEST(DesignConstraints, JacobianMatchesCentralDifferences) {
   }
 }
 
+// The chain-rule Jacobian of Evaluate(x, g, jacobian) equals forward-mode
+// differentiation of the whole sample pass (Evaluate<Jet>, one chunk of
+// variables at a time) to round-off: diagonal, full and switched families,
+// with extra margins, at random points and at a constant schedule (whose
+// condition matrices are diagonal: the eigenvalue is a diagonal entry).
+TEST(DesignConstraints, JacobianEqualsForwardModeThroughTheWholeSamplePass) {
+  const DesignProblem p = ReducedDesignProblem();
+  const TrajectoryProfile profile = Profile(p);
+  ExtraMargins extra{};
+  extra[ExtraMarginIndex(ConditionId::kC4)] = 3.0;
+  extra[ExtraMarginIndex(ConditionId::kA3Upper)] = 0.01;
+  struct Case {
+    ScheduleFamilyOptions options;
+    bool constant_point;
+  };
+  ScheduleFamilyOptions switched{3, MatrixStructure::kDiagonal};
+  switched.switched = true;
+  const Case cases[] = {{{4, MatrixStructure::kDiagonal}, false},
+                        {{2, MatrixStructure::kFull}, false},
+                        {switched, false},
+                        {{3, MatrixStructure::kDiagonal}, true}};
+  std::mt19937 rng(29);
+  for (const Case& k : cases) {
+    const ScheduleFamily f(k.options, p.bounds, p.omega_rad_per_s());
+    const DesignConstraints c(p, f, profile, 32, extra);
+    std::vector<double> x = RandomPoint(f, &rng);
+    if (k.constant_point) {
+      // Every harmonic coefficient ("Hc1_11", "Ks2_33", ...) zero: the
+      // schedule is constant.
+      for (int i = 0; i < f.size(); ++i) {
+        const std::string& name = f.names()[i];
+        if (name[1] == 'c' || name[1] == 's') x[i] = 0.0;
+      }
+      ASSERT_EQ(f.Decode(x).H.cos_coeff[0], Matrix3d::Zero());
+    }
+    const int n = f.size(), m = c.size(), half = f.schedule_size();
+    std::vector<double> g(m), jac(static_cast<std::size_t>(m) * n);
+    c.Evaluate(x.data(), g.data(), jac.data());
+    std::vector<double> reference(static_cast<std::size_t>(m) * n, 0.0);
+    std::vector<Jet> xj(half), gj(c.per_schedule());
+    for (int h = 0; h < (f.switched() ? 2 : 1); ++h) {
+      for (int chunk = 0; chunk * kJacobianLanes < half; ++chunk) {
+        SeedJetChunk<kJacobianLanes>(x.data() + h * half, half, chunk, xj.data());
+        c.Evaluate<Jet>(f.Decode<Jet>(xj.data()), gj.data());
+        for (int i = 0; i < c.per_schedule(); ++i) {
+          EXPECT_NEAR(gj[i].a, g[h * c.per_schedule() + i], 1e-12);  // v^T S v vs lambda
+          for (int l = 0; l < kJacobianLanes && chunk * kJacobianLanes + l < half; ++l)
+            reference[static_cast<std::size_t>(h * c.per_schedule() + i) * n + h * half +
+                      chunk * kJacobianLanes + l] = gj[i].v[l];
+        }
+      }
+    }
+    double largest = 0.0;
+    for (double v : reference) largest = std::max(largest, std::abs(v));
+    ASSERT_GT(largest, 0.0);
+    for (int i = 0; i < m; ++i) {
+      for (int j = 0; j < n; ++j) {
+        const std::size_t e = static_cast<std::size_t>(i) * n + j;
+        EXPECT_NEAR(jac[e], reference[e], 1e-10 * std::max(1.0, std::abs(reference[e])))
+            << "constraint " << i << " (" << ConditionName(c.info()[i].id) << "), " << f.names()[j]
+            << ", " << n << " variables";
+      }
+    }
+  }
+}
+
 TEST(ExtraMargins, EveryConstrainedConditionHasItsOwnEntry) {
   std::vector<int> seen;
   for (int i = 0; i < static_cast<int>(ConditionId::kT1); ++i) {

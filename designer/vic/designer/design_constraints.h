@@ -81,8 +81,14 @@ class DesignConstraints {
   /// g(x) for the decision vector x (family.size() values) into g (size()).
   void Evaluate(const double* x, double* g) const;
   /// The same and, when `jacobian` is not null, dg/dx row-major (size() x
-  /// family.size()), exact (forward-mode Jets, kJacobianLanes variables a
-  /// pass).
+  /// family.size()), exact. By the chain rule through the schedule's
+  /// coefficients: each constraint is a soft minimum of eigenvalues, and
+  /// d lambda = v^T dS v with S linear in the coefficients at each sample,
+  /// so one pass over the samples gives dg/d(coefficients), which one
+  /// forward-mode decode (dC/dx) turns into dg/dx. It equals the Jacobian
+  /// of Evaluate<Jet> (tested) at a fraction of its cost: that repeats the
+  /// whole sample pass, eigen-solves included, for every kJacobianLanes
+  /// variables.
   void Evaluate(const double* x, double* g, double* jacobian) const;
   /// The constraints of one schedule (the per_schedule() first entries of
   /// g) of the family (or one with fewer harmonics), on double or on
@@ -112,6 +118,19 @@ class DesignConstraints {
     std::vector<double> c, s;  ///< row-major, samples x harmonics
   };
   static TrigTable MakeTable(const std::vector<double>& times, double omega, int harmonics);
+
+  /// dg/dC for the per_schedule() constraints of `s` (a schedule of the
+  /// family) into `gbar` (per_schedule() x CoefficientCount(), row-major;
+  /// accumulated): the coefficients indexed by CoefficientIndex, alpha last.
+  void CoefficientGradient(const ImpedanceSchedule& s, double* gbar) const;
+  /// 3 matrices (H, D, K) x (2N + 1) basis functions (constant, then the
+  /// cosine and sine of each harmonic) x 9 entries, plus alpha.
+  int CoefficientCount() const;
+  /// Entry (i, j) of matrix m's coefficient of basis b (0 constant, 2h - 1
+  /// cos h, 2h sin h).
+  int CoefficientIndex(int m, int b, int i, int j) const {
+    return ((m * (2 * family_.harmonics() + 1) + b) * 3 + i) * 3 + j;
+  }
 
   const ScheduleFamily& family_;
   const TrajectoryProfile& profile_;
