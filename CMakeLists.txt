@@ -66,6 +66,34 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     "$<$<CONFIG:Release,RelWithDebInfo>:--param=max-inline-insns-single=2000;--param=max-inline-insns-auto=400;--param=inline-unit-growth=400;--param=large-function-growth=1000>")
 endif()
 
+# Code for the processor of the machine that builds it (-march=native): the
+# designer's Jet arithmetic then runs on its vector units (AVX2, AVX-512).
+# On the 2-core AMD EPYC (AVX-512) this project is developed on, a Jet<4>
+# run of the ground scenario took 8.2 ms against 22.2 ms without, a Jet<8>
+# one 9.4 ms against 36.3 ms, and the default problem's adjoint gradient
+# 97 ms against 207 ms (bench: the two builds run one after the other). Turn it
+# off (-DVIC_NATIVE_ARCH=OFF) for a binary that must run on other x86-64
+# processors. GCC 12's AVX-512 intrinsics header trips a known false
+# -Wmaybe-uninitialized inside Eigen's matrix-product kernels; that one
+# warning is off in this mode (-Wuninitialized, the sanitizer build and
+# clang's warnings stay on).
+option(VIC_NATIVE_ARCH "Compile for the building machine's processor (-march=native)" ON)
+if(VIC_NATIVE_ARCH)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native VIC_COMPILER_HAS_MARCH_NATIVE)
+  if(VIC_COMPILER_HAS_MARCH_NATIVE)
+    # No fused multiply-adds the source does not write: contracting a * b + c
+    # in one expression and not in another changes which side of a gait
+    # phase switch k T a computed time falls on (CycloidGait tests).
+    add_compile_options(-march=native -ffp-contract=off)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(vic_warnings INTERFACE -Wno-maybe-uninitialized)
+    endif()
+  else()
+    message(STATUS "VIC_NATIVE_ARCH: the compiler does not take -march=native; building generic code")
+  endif()
+endif()
+
 add_subdirectory(src)        # the library: leg model, gait, schedules, controller, estimator, conditions
 add_subdirectory(sim)        # closed-loop simulator
 add_subdirectory(designer)   # optimisation and exports
