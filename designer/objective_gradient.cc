@@ -4,15 +4,28 @@
 // The adjoint. At a fixed controller rate the schedule enters a run only
 // through the gains g_k the controller reads at tick k (9 diagonal or 18
 // symmetric entries of H, D, K). Let S_k = (theta, thetad, z, tau_held) be
-// the state at tick k before its update (12 numbers). Everything a run
-// computes from tick k to tick k+1 (S_{k+1}, the squared residuals of the
-// samples in between and any new maximum of |f| or |tau_i|) is a function
-// of (S_k, g_k) alone. The forward pass therefore runs the scenario on Jets
-// whose lanes are (S_k, g_k), reseeded at every tick, and keeps for each
-// interval the local Jacobian [A_k B_k] = dS_{k+1}/d(S_k, g_k) and the local
-// gradient (c_k^S, c_k^g) of its squared residuals. The backward sweep
+// the state at tick k before its update. The update U_k maps (S_k, g_k) to
+// the observer state, held torque and force estimate (z'_k, tau'_k,
+// fhat'_k) (ClosedLoop::UpdateFrom()); theta and thetad pass through. Over
+// the interval to the next tick the held torque and estimate are constant
+// and the observer does not move, so everything a run computes there
+// (theta and thetad at t_{k+1}, the squared residuals of the samples in
+// between and any new maximum of |f| or |tau_i|) is a function V_k of the
+// 12 numbers P_k = (theta, thetad, tau'_k, fhat'_k) alone, and
+// z_{k+1} = z'_k, tau_{k+1} = tau'_k. The forward passes run the scenario
+// on Jets whose lanes are P_k, reseeded after every update: 3 passes of
+// kJacobianLanes, whatever the family. They keep per interval the local
+// Jacobian dV_k = d(theta, thetad)_{k+1}/dP_k and the gradient c_k of its
+// squared residuals, and per tick the update's Jacobian
+// dU_k = d(z', tau', fhat')/d(S_k, g_k), in Jet chunks spread over the
+// passes: each pass evaluates the controller's model on Jets once a tick,
+// for a chunk with two of the theta, thetad lanes, and takes the update's
+// values from there; its other chunks reuse that model's values. The
+// backward sweep (lambda_k = dJ/dS_k, lambda_K = 0)
 //
-//   lambda_K = 0,  (lambda_k, gbar_k) = (c_k^S, c_k^g) + [A_k B_k]^T lambda_{k+1}
+//   Pbar_k = c_k + dV_k^T lambda_{k+1}^(theta, thetad),
+//   (z', tau', fhat')bar = (lambda_{k+1}^z, Pbar^tau' + lambda_{k+1}^tau, Pbar^fhat'),
+//   (lambda_k, gbar_k) = dU_k^T (z', tau', fhat')bar + (Pbar^(theta, thetad), 0, 0, 0)
 //
 // gives gbar_k = dJ/dg_k, and since g_k = C0 + sum_h (Cc_h cos(h w t_k) +
 // Cs_h sin(h w t_k)) is linear in the schedule's coefficients, dJ/dx =
@@ -25,6 +38,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -38,10 +52,24 @@ namespace {
 
 using Jet = ceres::Jet<double, kJacobianLanes>;
 
-// S_k: theta (0-2), thetad (3-5), observer state z (6-8), held torque (9-11).
+// P_k, the lanes of the forward passes: theta (0-2, rad), thetad (3-5,
+// rad/s), held torque tau' (6-8, N m), held force estimate fhat' (9-11, N).
+constexpr int kPostLanes = 12;
+// The rows of dV_k: theta and thetad at the next tick.
+constexpr int kMovingRows = 6;
+// The inputs of U_k, in lanes: theta (0-2), thetad (3-5), observer state z
+// (6-8), held torque tau_old (9-11), then the gain entries (GainEntries()).
+// The first kMovingRows are the ones the controller's model depends on.
 constexpr int kStateLanes = 12;
+// The outputs of U_k, in rows: z' (0-2), tau' (3-5), fhat' (6-8).
+constexpr int kUpdateRows = 9;
 // J and the four maxima (peak |f|, max |tau_1..3|): the sweep's outputs.
 constexpr int kOutputs = 5;
+
+constexpr int Chunks(int lanes) { return (lanes + kJacobianLanes - 1) / kJacobianLanes; }
+
+// Forward passes per fixed-rate scenario, whatever the family.
+constexpr int kPasses = Chunks(kPostLanes);
 
 struct GainEntry {
   int m, i, j;  ///< matrix (0 H, 1 D, 2 K) and entry, i <= j
@@ -62,87 +90,228 @@ std::vector<GainEntry> GainEntries(MatrixStructure structure) {
   return out;
 }
 
-Mat3<Jet>& GainMatrix(ImpedanceGains<Jet>& g, int m) { return m == 0 ? g.H : m == 1 ? g.D : g.K; }
+template <typename T>
+Mat3<T>& GainMatrix(ImpedanceGains<T>& g, int m) {
+  return m == 0 ? g.H : m == 1 ? g.D : g.K;
+}
 
 template <typename T>
 const FourierMatrixSeries<T>& Series(const ImpedanceScheduleT<T>& s, int m) {
   return m == 0 ? s.H : m == 1 ? s.D : s.K;
 }
 
-int Chunks(int lanes) { return (lanes + kJacobianLanes - 1) / kJacobianLanes; }
+// `value` with derivative 1 in lane `lane` if that lane is in `chunk`.
+Jet Seeded(double value, int lane, int chunk) {
+  Jet j(value);
+  if (lane / kJacobianLanes == chunk) j.v[lane % kJacobianLanes] = 1.0;
+  return j;
+}
+
+Vector3d Values(const Vec3<Jet>& v) { return {v[0].a, v[1].a, v[2].a}; }
+
+// The update's input lane in slot l of its Jet chunk c (-1: unused). Each
+// of the first kPasses chunks takes two of the kMovingRows lanes, so every
+// pass evaluates the controller's model on Jets exactly once a tick (and
+// takes the update's values from there); the others hold the rest in order.
+int UpdateLane(int chunk, int l, int update_lanes) {
+  static_assert(
+      2 * kPasses == kMovingRows && 2 * kPasses == kStateLanes - kMovingRows && kJacobianLanes == 4,
+      "the first chunks hold two moving and two held-state lanes each");
+  if (chunk < kPasses) return l < 2 ? 2 * chunk + l : kMovingRows + 2 * chunk + (l - 2);
+  const int lane = kStateLanes + (chunk - kPasses) * kJacobianLanes + l;
+  return lane < update_lanes ? lane : -1;
+}
+
+// The update chunks pass `pass` computes: c = pass, pass + kPasses, ...
+// (its model chunk first). Their count:
+int UpdateChunksOfPass(int pass, int update_chunks) {
+  return (update_chunks - pass + kPasses - 1) / kPasses;
+}
+
+// The double values the control update of one tick reads.
+struct TickInputs {
+  double period_s = 0.0;  ///< control period
+  double t_s = 0.0;       ///< the tick
+  bool first = false;
+  GaitSample desired;
+  Vector3d theta, thetad, z, tau_old;  ///< rad, rad/s, N, N m
+  ImpedanceGains<double> gains;
+};
+
+// The values of `m` as constant Jets.
+FactoredModel<Jet> Constant(const FactoredModel<Jet>& m) {
+  auto c = [](const auto& v) { return v.unaryExpr([](const Jet& j) { return Jet(j.a); }).eval(); };
+  FactoredModel<Jet> out;
+  out.terms.M = c(m.terms.M);
+  out.terms.coriolis = c(m.terms.coriolis);
+  out.terms.gravity = c(m.terms.gravity);
+  out.terms.foot_H = c(m.terms.foot_H);
+  out.terms.foot_velocity_H = c(m.terms.foot_velocity_H);
+  out.terms.J = c(m.terms.J);
+  out.terms.Jdot_thetadot = c(m.terms.Jdot_thetadot);
+  out.J_inv = c(m.J_inv);
+  out.M_inv = c(m.M_inv);
+  return out;
+}
+
+// The controller's model at the measured state and the contact force
+// kExact feedback reads (N, frame H), evaluated on Jets by a pass's model
+// chunk; the other chunks use their values (no derivatives) instead of
+// evaluating the dynamics again.
+struct MeasuredAtTick {
+  FactoredModel<Jet> model, model_value;
+  Vec3<Jet> force_true, force_value;
+};
+
+// The update at the tick `in` on Jets seeded for update chunk `chunk`;
+// appends dU/d(its lanes), kUpdateRows x kJacobianLanes row-major, to
+// `out`. A model chunk (chunk < kPasses) evaluates the measured model and
+// stores it in *measured; the other chunks read it from there.
+sim::HeldControl<Jet> UpdateChunk(const sim::ClosedLoop<Jet>& loop, const TickInputs& in,
+                                  const std::vector<GainEntry>& entries, int chunk,
+                                  MeasuredAtTick* measured, std::vector<double>* out) {
+  const int update_lanes = kStateLanes + static_cast<int>(entries.size());
+  Vec3<Jet> theta, thetad, z, tau_old;
+  ImpedanceGains<Jet> gains{in.gains.H.cast<Jet>(), in.gains.D.cast<Jet>(), in.gains.K.cast<Jet>()};
+  for (int r = 0; r < 3; ++r) {
+    theta[r] = Jet(in.theta[r]);
+    thetad[r] = Jet(in.thetad[r]);
+    z[r] = Jet(in.z[r]);
+    tau_old[r] = Jet(in.tau_old[r]);
+  }
+  Vec3<Jet>* state[4] = {&theta, &thetad, &z, &tau_old};
+  for (int l = 0; l < kJacobianLanes; ++l) {
+    const int lane = UpdateLane(chunk, l, update_lanes);
+    if (lane < 0) continue;
+    if (lane < kStateLanes) {
+      (*state[lane / 3])[lane % 3].v[l] = 1.0;
+    } else {
+      const GainEntry& e = entries[static_cast<std::size_t>(lane - kStateLanes)];
+      Mat3<Jet>& M = GainMatrix(gains, e.m);
+      M(e.i, e.j).v[l] = 1.0;
+      M(e.j, e.i) = M(e.i, e.j);
+    }
+  }
+  const bool model_chunk = chunk < kPasses;
+  if (model_chunk) {
+    measured->model = loop.MeasuredModel(theta, thetad);
+    measured->force_true = loop.FeedbackForce(in.t_s, theta, thetad);
+    measured->model_value = Constant(measured->model);
+    measured->force_value = Values(measured->force_true).cast<Jet>();
+  }
+  const sim::HeldControl<Jet> u = loop.UpdateFrom(
+      in.period_s, model_chunk ? measured->model : measured->model_value, in.desired, z, tau_old,
+      gains, model_chunk ? measured->force_true : measured->force_value, in.first);
+  for (const Vec3<Jet>* v : {&u.z, &u.tau, &u.force_hat}) {
+    for (int r = 0; r < 3; ++r) {
+      for (int l = 0; l < kJacobianLanes; ++l) out->push_back((*v)[r].v[l]);
+    }
+  }
+  return u;
+}
 
 }  // namespace
 
 /// One forward pass of the adjoint: the lanes chunk * kJacobianLanes + l
-/// of (S_k, g_k) at every tick.
+/// of P_k after every tick's update, and its share of the updates'
+/// Jacobians.
 struct TrackingObjective::AdjointPass {
   ScenarioRun run;
-  /// Per interval k < K - 1: dS_{k+1}/d(lanes), kStateLanes x kJacobianLanes
-  /// row-major.
+  /// Per interval k < K - 1: d(theta, thetad)_{k+1}/d(lanes of P_k),
+  /// kMovingRows x kJacobianLanes row-major.
   std::vector<double> jacobian;
-  /// Per interval k < K: d(sum of its squared residuals)/d(lanes).
+  /// Per interval k < K: d(sum of its squared residuals)/d(lanes of P_k).
   std::vector<double> local;
+  /// Per tick k: dU_k/d(lanes of update chunk c) for the chunks c of this
+  /// pass (UpdateChunksOfPass()), in increasing c, each kUpdateRows x
+  /// kJacobianLanes row-major.
+  std::vector<double> update;
   std::vector<double> tick_s;        ///< t_k
   std::vector<char> stance_gains;    ///< tick k read the stance schedule (switched)
-  double maxima[4][kJacobianLanes];  ///< d(maximum q)/d(lanes of its interval)
+  double maxima[4][kJacobianLanes];  ///< d(maximum q)/d(lanes of P at its interval)
   long at[4] = {0, 0, 0, 0};         ///< the interval of maximum q
 };
 
 int TrackingObjective::AdjointPasses(int i, const ScheduleFamily& family) const {
   if (gradient_mode_ == GradientMode::kForward) return 0;
   if (scenarios_[i].controller.rate_Hz <= 0.0) return 0;  // gains enter at every stage
-  const int passes = Chunks(kStateLanes + static_cast<int>(GainEntries(family.structure()).size()));
-  if (gradient_mode_ == GradientMode::kAdjoint) return passes;
-  return passes < Chunks(family.size()) ? passes : 0;
+  if (gradient_mode_ == GradientMode::kAdjoint) return kPasses;
+  // A tie goes to forward mode: the adjoint also computes the updates'
+  // Jacobians and sweeps back.
+  return kPasses < Chunks(family.size()) ? kPasses : 0;
 }
 
 void TrackingObjective::RunAdjointPass(int i, const ScheduleFamily& family, const double* x,
                                        int chunk, AdjointPass* out) const {
   const std::vector<GainEntry> entries = GainEntries(family.structure());
-  // The schedules as constant Jets: only the tick gains carry lanes.
-  const ImpedanceScheduleT<Jet> s = family.Decode<double>(x).cast<Jet>();
+  const int update_chunks = Chunks(kStateLanes + static_cast<int>(entries.size()));
+  const ImpedanceScheduleT<double> s_d = family.Decode<double>(x);
+  ImpedanceScheduleT<double> stance_d;
+  if (family.switched()) stance_d = family.DecodeStance<double>(x);
+  // The schedules as constant Jets: the loop never reads them (the hook
+  // makes every update), only its type needs them.
+  const ImpedanceScheduleT<Jet> s = s_d.cast<Jet>();
   ImpedanceScheduleT<Jet> stance;
-  if (family.switched()) stance = family.DecodeStance<double>(x).cast<Jet>();
-  auto seeded = [chunk](const Jet& value, int lane) {
-    Jet j(value.a);
-    if (lane / kJacobianLanes == chunk) j.v[lane % kJacobianLanes] = 1.0;
-    return j;
-  };
+  if (family.switched()) stance = stance_d.cast<Jet>();
+  const double period_s = 1.0 / scenarios_[i].controller.rate_Hz;
+  // Room for every tick (and one to spare for round-off), so that the
+  // records never move while they grow.
+  const std::size_t ticks =
+      static_cast<std::size_t>(std::ceil(scenarios_[i].integration.duration_s / period_s)) + 2;
+  out->jacobian.reserve(ticks * kMovingRows * kJacobianLanes);
+  out->local.reserve(ticks * kJacobianLanes);
+  out->update.reserve(ticks * UpdateChunksOfPass(chunk, update_chunks) * kUpdateRows *
+                      kJacobianLanes);
+  out->tick_s.reserve(ticks);
+  out->stance_gains.reserve(ticks);
   Jet interval_sum(0.0);
-  ImpedanceGains<Jet> tick_gains;
   Maxima<Jet> maxima;
   auto close_interval = [&] {
     for (int l = 0; l < kJacobianLanes; ++l) out->local.push_back(interval_sum.v[l]);
     interval_sum = Jet(0.0);
   };
   auto hook = [&](long tick, double t, sim::State<Jet>* state, sim::ClosedLoop<Jet>* loop) {
-    Vec3<Jet> held = loop->held_torque();
-    Vec3<Jet>* parts[4] = {&state->theta, &state->thetad, &state->z, &held};
     if (tick > 0) {
       close_interval();
-      for (int p = 0; p < 4; ++p) {
+      for (const Vec3<Jet>* v : {&state->theta, &state->thetad}) {
         for (int r = 0; r < 3; ++r) {
-          for (int l = 0; l < kJacobianLanes; ++l) out->jacobian.push_back((*parts[p])[r].v[l]);
+          for (int l = 0; l < kJacobianLanes; ++l) out->jacobian.push_back((*v)[r].v[l]);
         }
       }
     }
-    for (int p = 0; p < 4; ++p) {
-      for (int r = 0; r < 3; ++r) (*parts[p])[r] = seeded((*parts[p])[r], 3 * p + r);
+    // The update in double, as ControlUpdate() makes it.
+    TickInputs in;
+    in.period_s = period_s;
+    in.t_s = t;
+    in.first = tick == 0;
+    in.desired = loop->gait().Evaluate(t);
+    in.theta = Values(state->theta);
+    in.thetad = Values(state->thetad);
+    in.z = Values(state->z);
+    in.tau_old = Values(loop->held_torque());
+    const bool stance_gains = family.switched() && !in.desired.swing;
+    in.gains = sim::ScheduleGains(stance_gains ? stance_d : s_d, t);
+    loop->DrawNoise();
+    // The pass's model chunk first: the update's values are its Jets'
+    // (computed as forward mode computes them, so both runs are the same).
+    MeasuredAtTick measured;
+    const sim::HeldControl<Jet> u = UpdateChunk(*loop, in, entries, chunk, &measured, &out->update);
+    for (int c = chunk + kPasses; c < update_chunks; c += kPasses)
+      UpdateChunk(*loop, in, entries, c, &measured, &out->update);
+    // P_k seeded; z' passes through (no lanes).
+    sim::HeldControl<Jet> held;
+    for (int r = 0; r < 3; ++r) {
+      state->theta[r] = Seeded(in.theta[r], r, chunk);
+      state->thetad[r] = Seeded(in.thetad[r], 3 + r, chunk);
+      state->z[r] = Jet(u.z[r].a);
+      held.tau[r] = Seeded(u.tau[r].a, 6 + r, chunk);
+      held.force_hat[r] = Seeded(u.force_hat[r].a, 9 + r, chunk);
     }
-    loop->set_held_torque(held);
-    // The phase ControlUpdate() reads its gains in (the same evaluation).
-    const bool swing = loop->gait().Evaluate(t).swing;
-    tick_gains = loop->GainsAt(t, swing);
-    for (std::size_t q = 0; q < entries.size(); ++q) {
-      Mat3<Jet>& M = GainMatrix(tick_gains, entries[q].m);
-      const Jet v = seeded(M(entries[q].i, entries[q].j), kStateLanes + static_cast<int>(q));
-      M(entries[q].i, entries[q].j) = v;
-      M(entries[q].j, entries[q].i) = v;
-    }
-    loop->OverrideTickGains(&tick_gains);
+    loop->Hold(held);
     out->tick_s.push_back(t);
-    out->stance_gains.push_back(family.switched() && !swing ? 1 : 0);
+    out->stance_gains.push_back(stance_gains ? 1 : 0);
     maxima.interval = tick;
+    return true;
   };
   out->run = RunScenario<Jet>(
       i, s, family.switched() ? &stance : nullptr,
@@ -164,7 +333,8 @@ void TrackingObjective::FinishAdjoint(int i, const ScheduleFamily& family, const
   (void)i;
   const std::vector<GainEntry> entries = GainEntries(family.structure());
   const int G = static_cast<int>(entries.size());
-  const int L = kStateLanes + G;
+  const int UL = kStateLanes + G;  // the update's input lanes
+  const int update_chunks = Chunks(UL);
   const int K = static_cast<int>(passes[0].tick_s.size());
   const int N = family.harmonics();
   const int n = family.size();
@@ -175,32 +345,53 @@ void TrackingObjective::FinishAdjoint(int i, const ScheduleFamily& family, const
   const int schedules = family.switched() ? 2 : 1;
   std::vector<Matrix> cbar(static_cast<std::size_t>(schedules) * (2 * N + 1),
                            Matrix::Zero(G, kOutputs));
+  // lambda = dJ/dS_{k+1} in the update's state lanes (theta, thetad, z, tau).
   Matrix lambda = Matrix::Zero(kStateLanes, kOutputs);
-  Matrix total(L, kOutputs), step(kStateLanes, L);
+  Matrix pbar(kPostLanes, kOutputs), dV(kMovingRows, kPostLanes);
+  Matrix post(kUpdateRows, kOutputs), dU(kUpdateRows, UL), inbar(UL, kOutputs);
   for (int k = K - 1; k >= 0; --k) {
-    total.setZero();
+    pbar.setZero();
     for (int c = 0; c < count; ++c) {
       const AdjointPass& p = passes[c];
       for (int l = 0; l < kJacobianLanes; ++l) {
         const int lane = c * kJacobianLanes + l;
-        if (lane >= L) break;
-        total(lane, 0) = p.local[static_cast<std::size_t>(k) * kJacobianLanes + l];
+        if (lane >= kPostLanes) break;
+        pbar(lane, 0) = p.local[static_cast<std::size_t>(k) * kJacobianLanes + l];
         for (int q = 0; q < 4; ++q) {
-          if (p.at[q] == k) total(lane, 1 + q) = p.maxima[q][l];
+          if (p.at[q] == k) pbar(lane, 1 + q) = p.maxima[q][l];
         }
         if (k < K - 1) {
-          const std::size_t base = static_cast<std::size_t>(k) * kStateLanes * kJacobianLanes;
-          for (int r = 0; r < kStateLanes; ++r)
-            step(r, lane) = p.jacobian[base + static_cast<std::size_t>(r) * kJacobianLanes + l];
+          const std::size_t base = static_cast<std::size_t>(k) * kMovingRows * kJacobianLanes;
+          for (int r = 0; r < kMovingRows; ++r)
+            dV(r, lane) = p.jacobian[base + static_cast<std::size_t>(r) * kJacobianLanes + l];
         }
       }
     }
-    if (k < K - 1) total.noalias() += step.transpose() * lambda;
-    lambda = total.topRows(kStateLanes);
+    if (k < K - 1) pbar.noalias() += dV.transpose() * lambda.topRows(kMovingRows);
+    // The bars of the update's outputs: z' and tau' also pass through to
+    // the next tick's state.
+    post.middleRows(0, 3) = lambda.middleRows(6, 3);
+    post.middleRows(3, 3) = pbar.middleRows(6, 3) + lambda.middleRows(9, 3);
+    post.middleRows(6, 3) = pbar.middleRows(9, 3);
+    for (int c = 0; c < update_chunks; ++c) {
+      const AdjointPass& p = passes[c % kPasses];
+      const std::size_t block =
+          static_cast<std::size_t>(k) * UpdateChunksOfPass(c % kPasses, update_chunks) +
+          c / kPasses;
+      const double* d = p.update.data() + block * kUpdateRows * kJacobianLanes;
+      for (int l = 0; l < kJacobianLanes; ++l) {
+        const int lane = UpdateLane(c, l, UL);
+        if (lane < 0) continue;
+        for (int r = 0; r < kUpdateRows; ++r) dU(r, lane) = d[r * kJacobianLanes + l];
+      }
+    }
+    inbar.noalias() = dU.transpose() * post;
+    lambda = inbar.topRows(kStateLanes);
+    lambda.topRows(kMovingRows) += pbar.topRows(kMovingRows);
     // gbar_k onto the coefficients of the schedule that tick read.
     const int sched = passes[0].stance_gains[k] ? 1 : 0;
     Matrix* c = &cbar[static_cast<std::size_t>(sched) * (2 * N + 1)];
-    const auto gbar = total.bottomRows(G);
+    const auto gbar = inbar.bottomRows(G);
     c[0] += gbar;
     const double t = passes[0].tick_s[k];
     const double c1 = std::cos(w * t), s1 = std::sin(w * t);

@@ -2,8 +2,9 @@
 // the adjoint of the control loop against forward-mode Jets, which
 // differentiate the same discrete computation and so must agree to
 // round-off, for diagonal, full and switched families, with the observer,
-// noise, saturation and ground damping all active; its limit gradients;
-// its independence of the thread count; and which method is chosen.
+// noise, saturation and ground damping all active, and with exact and no
+// force feedback; its limit gradients; its independence of the thread
+// count; and which method is chosen.
 
 #include <gtest/gtest.h>
 
@@ -28,7 +29,9 @@ namespace {
 // adjoint must carry: the observer's state and the held torque across
 // ticks, measurement noise, saturation, an initial error; and ground
 // damping in the first (whose jump at touch-down both methods hold fixed).
-DesignProblem Problem(bool continuous_second = false) {
+// `feedback` is the second scenario's force feedback (observer, exact or
+// none).
+DesignProblem Problem(bool continuous_second = false, const std::string& feedback = "observer") {
   std::string yaml = vic::testing::kReducedProblem;
   const std::string marker = "search:";
   const std::string second = std::string(R"(  - name: observer and noise
@@ -37,8 +40,8 @@ DesignProblem Problem(bool continuous_second = false) {
     environment: {kind: ground, ground: [{stiffness_N_per_m: 20000, height_m: -0.474}],
                   damping_N_s_per_m: 20}
     controller: {rate_Hz: )") +
-                             (continuous_second ? "0" : "500") +
-                             R"(, force_feedback: observer, torque_limits: true,
+                             (continuous_second ? "0" : "500") + ", force_feedback: " + feedback +
+                             R"(, torque_limits: true,
                  noise: {angle_rad: 1.0e-4, rate_rad_per_s: 1.0e-2}, seed: 3}
     integration: {duration_s: 0.35, dt_s: 1.0e-4, initial_position_error_m: [0.002, 0, -0.002]}
 )";
@@ -137,6 +140,25 @@ TEST(ObjectiveGradient, AdjointEqualsForwardModeOnASwitchedFamily) {
   ExpectSameGradient(p, ScheduleFamily(o, p.bounds, p.omega_rad_per_s()), 7);
 }
 
+// kExact feedback holds the plant's contact force at the tick, a function
+// of the measured state that the adjoint's update Jacobian must carry.
+TEST(ObjectiveGradient, AdjointEqualsForwardModeWithExactForceFeedback) {
+  const DesignProblem p = Problem(false, "exact");
+  ASSERT_EQ(p.scenarios[1].scenario.controller.force_feedback, sim::ForceFeedback::kExact);
+  ExpectSameGradient(
+      p, ScheduleFamily({1, MatrixStructure::kDiagonal}, p.bounds, p.omega_rad_per_s()), 10);
+  ExpectSameGradient(p, ScheduleFamily({1, MatrixStructure::kFull}, p.bounds, p.omega_rad_per_s()),
+                     11);
+}
+
+TEST(ObjectiveGradient, AdjointEqualsForwardModeWithoutForceFeedback) {
+  const DesignProblem p = Problem(false, "none");
+  ASSERT_EQ(p.scenarios[1].scenario.controller.force_feedback, sim::ForceFeedback::kNone);
+  ScheduleFamilyOptions o{1, MatrixStructure::kDiagonal};
+  o.switched = true;
+  ExpectSameGradient(p, ScheduleFamily(o, p.bounds, p.omega_rad_per_s()), 12);
+}
+
 TEST(ObjectiveGradient, DoesNotDependOnTheThreadCount) {
   const DesignProblem p = Problem();
   const ScheduleFamily f({2, MatrixStructure::kDiagonal}, p.bounds, p.omega_rad_per_s());
@@ -148,26 +170,43 @@ TEST(ObjectiveGradient, DoesNotDependOnTheThreadCount) {
   EXPECT_EQ(one.limits, three.limits);
 }
 
-// kCheapest: the adjoint costs ceil((12 + 9) / 4) = 6 passes per scenario for
-// a diagonal family, forward mode ceil(n / 4); each pass counts one
-// simulation. A continuous controller has no ticks: forward mode always.
+// kCheapest: the adjoint costs ceil(12 / 4) = 3 passes per fixed-rate
+// scenario whatever the family (its lanes are the 12 numbers a control
+// update holds), forward mode ceil(n / 4); each pass counts one simulation,
+// and a tie goes to forward mode. A continuous controller has no ticks:
+// forward mode always.
 TEST(ObjectiveGradient, TakesTheMethodWithFewerPasses) {
   const DesignProblem p = Problem();
   const ScheduleFamily big({4, MatrixStructure::kDiagonal}, p.bounds, p.omega_rad_per_s());
   const ScheduleFamily constant({0, MatrixStructure::kDiagonal}, p.bounds, p.omega_rad_per_s());
+  ScheduleFamilyOptions o{0, MatrixStructure::kDiagonal};
+  o.switched = true;
+  const ScheduleFamily switched(o, p.bounds, p.omega_rad_per_s());
   ASSERT_EQ(big.size(), 82);
   ASSERT_EQ(constant.size(), 10);
+  ASSERT_EQ(switched.size(), 20);
   EXPECT_EQ(GradientAt(p, big, Point(big, p, 9), TrackingObjective::GradientMode::kCheapest, 2)
                 .simulations,
-            2 * 6);
+            2 * 3);
   EXPECT_EQ(
       GradientAt(p, constant, Point(constant, p, 9), TrackingObjective::GradientMode::kCheapest, 2)
           .simulations,
       2 * 3);
+  EXPECT_EQ(
+      GradientAt(p, switched, Point(switched, p, 9), TrackingObjective::GradientMode::kCheapest, 2)
+          .simulations,
+      2 * 3);
+  {
+    ThreadPool pool(1);
+    TrackingObjective obj(p, 1e-3, &pool);
+    EXPECT_EQ(obj.DescribeGradient(big), "adjoint of the control loop");
+    EXPECT_EQ(obj.DescribeGradient(switched), "adjoint of the control loop");
+    EXPECT_EQ(obj.DescribeGradient(constant), "forward-mode AD");
+  }
   const DesignProblem mixed = Problem(/*continuous_second=*/true);
   const Result r =
       GradientAt(mixed, big, Point(big, mixed, 9), TrackingObjective::GradientMode::kAdjoint, 2);
-  EXPECT_EQ(r.simulations, 6 + 21);
+  EXPECT_EQ(r.simulations, 3 + 21);
   const Result fwd =
       GradientAt(mixed, big, Point(big, mixed, 9), TrackingObjective::GradientMode::kForward, 2);
   const double scale = Scale(fwd.gradient, 0, fwd.gradient.size());

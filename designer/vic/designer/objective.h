@@ -143,7 +143,7 @@ class TrackingObjective {
   /// passes (gradient_mode() can force one): forward mode, one simulation
   /// on Jets per chunk of kJacobianLanes decision variables; or, for a
   /// fixed-rate controller, the adjoint (a discrete adjoint of the control
-  /// loop: one pass per chunk of its 12 state and 9 or 18 gain lanes,
+  /// loop: one pass per chunk of the 12 numbers a control update holds,
   /// whatever the number of variables, then a backward sweep). Passes run
   /// in parallel and are summed in a fixed order. `evaluation` and
   /// `limit_gradient` (may be null) as in Residuals(). Returns false if a
@@ -190,11 +190,12 @@ class TrackingObjective {
                           TickHook&& tick_hook = TickHook{}) const;
   /// The adjoint of a fixed-rate scenario (objective_gradient.cc): the
   /// schedule enters its run only through the gains of each control tick,
-  /// so one forward pass on Jets seeded at every tick with the state and
-  /// the gains there, and a backward pass, give the whole gradient.
+  /// so forward passes on Jets seeded after every tick's update with what
+  /// it holds (plus the update's own Jacobian per tick), and a backward
+  /// pass, give the whole gradient.
   struct AdjointPass;
   /// The number of such passes for scenario i (one per kJacobianLanes of
-  /// its 12 state and the family's gain lanes), or 0 when forward chunks of
+  /// the 12 numbers a control update holds), or 0 when forward chunks of
   /// the decision variables are cheaper (or the controller is continuous).
   int AdjointPasses(int i, const ScheduleFamily& family) const;
   void RunAdjointPass(int i, const ScheduleFamily& family, const double* x, int chunk,

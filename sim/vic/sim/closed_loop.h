@@ -42,6 +42,24 @@ struct StageOutputs {
   Vec3<T> zdot;       ///< observer rate (continuous control only), N/s
 };
 
+/// What a fixed-rate control update holds until the next tick (zero-order
+/// hold); between ticks the observer does not move.
+template <typename T>
+struct HeldControl {
+  Vec3<T> z;          ///< observer state after the update, N
+  Vec3<T> tau;        ///< held joint torque, N m
+  Vec3<T> force_hat;  ///< held contact force estimate, N, frame H
+};
+
+/// The gains of `a` at time t (s): its Fourier series evaluated by the
+/// recurrence of FourierMatrixSeries::EvaluateTrig.
+template <typename T>
+ImpedanceGains<T> ScheduleGains(const ImpedanceScheduleT<T>& a, double t) {
+  const double w = a.omega_rad_per_s;
+  const double c = std::cos(w * t), s = std::sin(w * t);
+  return {a.H.EvaluateTrig(w, c, s), a.D.EvaluateTrig(w, c, s), a.K.EvaluateTrig(w, c, s)};
+}
+
 /// What a stage needs that depends on time only: the desired foot motion
 /// and the gains. RK4's two midpoint stages share one.
 template <typename T>
@@ -95,48 +113,48 @@ class ClosedLoop {
   const CycloidGait& gait() const { return gait_; }
 
   /// The torque a fixed-rate controller holds (N m), which the observer's
-  /// next update also uses. The designer's adjoint reseeds it at a tick.
+  /// next update also uses.
   const Vec3<T>& held_torque() const { return held_tau_; }
-  void set_held_torque(const Vec3<T>& tau) { held_tau_ = tau; }
 
-  /// When not null, the next control updates use these gains instead of the
-  /// schedule's at the tick (the designer's adjoint differentiates with
-  /// respect to the gains of each tick). Must outlive its use.
-  void OverrideTickGains(const ImpedanceGains<T>* gains) { tick_gains_ = gains; }
+  /// Holds the torque and force estimate of an update made outside
+  /// ControlUpdate() (the designer's adjoint, which reseeds them at a tick).
+  void Hold(const HeldControl<T>& u) {
+    held_tau_ = u.tau;
+    held_force_hat_ = u.force_hat;
+  }
 
   /// The gains at time t in the gait phase `swing` (which selects the
   /// stance schedule, if any).
   ImpedanceGains<T> GainsAt(double t, bool swing) const {
-    const ImpedanceScheduleT<T>& a = stance_schedule_ && !swing ? *stance_schedule_ : schedule_;
-    const double w = a.omega_rad_per_s;
-    const double c = std::cos(w * t), s = std::sin(w * t);
-    return {a.H.EvaluateTrig(w, c, s), a.D.EvaluateTrig(w, c, s), a.K.EvaluateTrig(w, c, s)};
+    return ScheduleGains(stance_schedule_ && !swing ? *stance_schedule_ : schedule_, t);
   }
 
   /// Contact force on the foot (N, frame H) at time t for the plant's foot;
   /// `t_phase` selects the gait phase and ground cycle (the step's midpoint).
-  Vec3<T> ContactForce(double t_phase, const DynamicsTerms<T>& plant) const {
+  template <typename U>
+  Vec3<U> ContactForce(double t_phase, const DynamicsTerms<U>& plant) const {
     return ContactForce(t_phase, gait_.InSwing(t_phase), plant);
   }
 
   /// The same with the gait phase of t_phase already known.
-  Vec3<T> ContactForce(double t_phase, bool swing, const DynamicsTerms<T>& plant) const {
+  template <typename U>
+  Vec3<U> ContactForce(double t_phase, bool swing, const DynamicsTerms<U>& plant) const {
     const EnvironmentOptions& env = s_.environment;
-    Vec3<T> f = Vec3<T>::Zero();
+    Vec3<U> f = Vec3<U>::Zero();
     switch (env.kind) {
       case EnvironmentKind::kFree:
         break;
       case EnvironmentKind::kStanceForce:
-        if (!swing) f = env.stance_force_N.template cast<T>();
+        if (!swing) f = env.stance_force_N.template cast<U>();
         break;
       case EnvironmentKind::kGround: {
         const GroundCycle& g = GroundAt(t_phase);
-        const T pen = g.height_m - plant.foot_H[2];
+        const U pen = g.height_m - plant.foot_H[2];
         if (ScalarValue(pen) > 0.0) {
           // SPEC 4: k_g pen + c_g pen_rate along +z, clamped at >= 0.
-          T normal =
+          U normal =
               g.stiffness_N_per_m * pen - env.ground_damping_N_s_per_m * plant.foot_velocity_H[2];
-          if (ScalarValue(normal) < 0.0) normal = T(0.0);
+          if (ScalarValue(normal) < 0.0) normal = U(0.0);
           f[2] = normal;
           const double c_t = env.ground_tangential_damping_N_s_per_m;
           f[0] = -c_t * plant.foot_velocity_H[0];
@@ -159,13 +177,14 @@ class ClosedLoop {
   const GroundCycle& GroundAt(double t_phase) const { return GroundUnderFoot(s_, t_phase); }
 
   /// Joint torque saturation at the plant's limits, when enabled.
-  Vec3<T> Saturate(const Vec3<T>& tau) const {
+  template <typename U>
+  Vec3<U> Saturate(const Vec3<U>& tau) const {
     if (!s_.controller.torque_limits) return tau;
-    Vec3<T> out = tau;
+    Vec3<U> out = tau;
     for (int i = 0; i < 3; ++i) {
       const double lim = s_.plant.torque_limit_Nm[i];
-      if (ScalarValue(out[i]) > lim) out[i] = T(lim);
-      if (ScalarValue(out[i]) < -lim) out[i] = T(-lim);
+      if (ScalarValue(out[i]) > lim) out[i] = U(lim);
+      if (ScalarValue(out[i]) < -lim) out[i] = U(-lim);
     }
     return out;
   }
@@ -278,38 +297,79 @@ class ClosedLoop {
   /// measure (with noise), step the observer over the last control period
   /// by implicit Euler with the torque that was held, then compute and hold
   /// the new torque. `z` is the observer state, updated in place.
+  /// `force_true` (N, frame H) is read by kExact feedback only.
   void ControlUpdate(double t, double period, const State<T>& x, const Vec3<T>& force_true,
                      Vec3<T>* z, bool first) {
     DrawNoise();
-    FactoredModel<T> model;
-    EvaluateDynamics(s_.controller_model, Vec3<T>(x.theta + noise_theta_.template cast<T>()),
-                     Vec3<T>(x.thetad + noise_thetad_.template cast<T>()), &model.terms);
-    model.Factor();  // the observer's implicit step needs both inverses
+    const FactoredModel<T> model = MeasuredModel(x.theta, x.thetad);
+    const GaitSample desired = gait_.Evaluate(t);
+    const HeldControl<T> u = UpdateFrom(period, model, desired, *z, held_tau_,
+                                        GainsAt(t, desired.swing), force_true, first);
+    *z = u.z;
+    Hold(u);
+  }
+
+  /// The controller's model at the measured state: its dynamics at
+  /// (theta, thetad) (rad, rad/s) plus the noise of the last DrawNoise(),
+  /// with both inverses (the observer's implicit step needs them).
+  template <typename U>
+  FactoredModel<U> MeasuredModel(const Vec3<U>& theta, const Vec3<U>& thetad) const {
+    FactoredModel<U> model;
+    EvaluateDynamics(s_.controller_model, Vec3<U>(theta + noise_theta_.template cast<U>()),
+                     Vec3<U>(thetad + noise_thetad_.template cast<U>()), &model.terms);
+    model.Factor();
+    return model;
+  }
+
+  /// The true contact force (N, frame H) that kExact feedback reads at the
+  /// tick t from the plant at (theta, thetad); zero (and no dynamics
+  /// evaluated) for the other feedback modes, which do not read it.
+  template <typename U>
+  Vec3<U> FeedbackForce(double t, const Vec3<U>& theta, const Vec3<U>& thetad) const {
+    if (s_.controller.force_feedback != ForceFeedback::kExact) return Vec3<U>::Zero();
+    DynamicsTerms<U> plant;
+    EvaluateDynamics(s_.plant, theta, thetad, &plant);
+    return ContactForce(t + 0.5 * s_.integration.dt_s, plant);
+  }
+
+  /// The control update itself, pure: from the measured `model`
+  /// (MeasuredModel()), the desired motion at the tick, the observer state
+  /// `z` (N) and torque `tau_old` (N m) held over the last `period` (s),
+  /// the tick's `gains` and `force_true` (FeedbackForce()), the new observer
+  /// state, held torque and force estimate. `first`: the first tick, which
+  /// starts the observer at f_hat = 0.
+  template <typename U>
+  HeldControl<U> UpdateFrom(double period, const FactoredModel<U>& model, const GaitSample& desired,
+                            const Vec3<U>& z, const Vec3<U>& tau_old,
+                            const ImpedanceGains<U>& gains, const Vec3<U>& force_true,
+                            bool first) const {
+    HeldControl<U> u;
+    u.z = z;
     switch (s_.controller.force_feedback) {
       case ForceFeedback::kObserver: {
+        const DisturbanceObserver<U> observer(s_.controller.observer_gain_X);
         if (first) {
-          *z = observer_.InitialState(model.terms);
+          u.z = observer.InitialState(model.terms);
         } else {
           // (I + Tc L) z+ = z + Tc L (w - p): unconditionally stable for the
           // observer's fast rates (eigenvalues of L up to ~1e3 1/s).
-          const Mat3<T> L = observer_.Gain(model);
-          const Vec3<T> rhs = observer_.Drive(model, held_tau_) - observer_.Momentum(model.terms);
-          const Mat3<T> A = Mat3<T>::Identity() + period * L;
-          *z = A.partialPivLu().solve(Vec3<T>(*z + period * (L * rhs)));
+          const Mat3<U> L = observer.Gain(model);
+          const Vec3<U> rhs = observer.Drive(model, tau_old) - observer.Momentum(model.terms);
+          const Mat3<U> A = Mat3<U>::Identity() + period * L;
+          u.z = A.partialPivLu().solve(Vec3<U>(z + period * (L * rhs)));
         }
-        held_force_hat_ = observer_.Estimate(*z, model.terms);
+        u.force_hat = observer.Estimate(u.z, model.terms);
         break;
       }
       case ForceFeedback::kExact:
-        held_force_hat_ = force_true;
+        u.force_hat = force_true;
         break;
       case ForceFeedback::kNone:
-        held_force_hat_.setZero();
+        u.force_hat.setZero();
         break;
     }
-    const GaitSample desired = gait_.Evaluate(t);
-    held_tau_ = Saturate(ImpedanceControlTorque(
-        model, desired, tick_gains_ ? *tick_gains_ : GainsAt(t, desired.swing), held_force_hat_));
+    u.tau = Saturate(ImpedanceControlTorque(model, desired, gains, u.force_hat));
+    return u;
   }
 
   /// True when two times fall in the same gait phase of the same cycle, so
@@ -340,13 +400,15 @@ class ClosedLoop {
   std::mt19937_64 rng_;
   Vec3<T> held_tau_, held_force_hat_;
   Vector3d noise_theta_, noise_thetad_;
-  const ImpedanceGains<T>* tick_gains_ = nullptr;
 };
 
-/// The default tick hook of RunClosedLoop(): nothing.
+/// The default tick hook of RunClosedLoop(): nothing (the loop makes the
+/// control update).
 struct NoTickHook {
   template <typename... Args>
-  void operator()(Args&&...) const {}
+  bool operator()(Args&&...) const {
+    return false;
+  }
 };
 
 /// Why a run stopped early.
@@ -383,8 +445,10 @@ State<T> InitialState(const Scenario& s) {
 /// the end (h = 0). Returns the failure, if any (divergence is not an
 /// exception: the run just stops there). `stance_schedule`: see ClosedLoop.
 /// A fixed-rate controller calls `tick_hook(tick, t, &x, &loop)` at every
-/// control tick before the update, with the state it is about to measure:
-/// the designer's adjoint reads and reseeds the state's derivatives there.
+/// control tick before the update, with the state it is about to measure;
+/// when it returns true it has made the update itself (DrawNoise(), then
+/// x.z and Hold() from UpdateFrom()): the designer's adjoint reads the
+/// state's derivatives there and reseeds the update's outputs.
 template <typename T, typename Sink, typename TickHook = NoTickHook>
 RunFailure RunClosedLoop(const Scenario& s, const ImpedanceScheduleT<T>& schedule, Sink&& sink,
                          const ImpedanceScheduleT<T>* stance_schedule = nullptr,
@@ -424,10 +488,9 @@ RunFailure RunClosedLoop(const Scenario& s, const ImpedanceScheduleT<T>& schedul
       // must not move a tick that falls on a gait phase switch (touch-down
       // at 0.25 s = tick 125 at 500 Hz) to the other phase's law.
       t = next_tick;
-      tick_hook(tick, t, &x, &loop);
-      DynamicsTerms<T> plant;
-      EvaluateDynamics(s.plant, x.theta, x.thetad, &plant);
-      loop.ControlUpdate(t, Tc, x, loop.ContactForce(t + 0.5 * dt, plant), &x.z, tick == 0);
+      if (!tick_hook(tick, t, &x, &loop)) {
+        loop.ControlUpdate(t, Tc, x, loop.FeedbackForce(t, x.theta, x.thetad), &x.z, tick == 0);
+      }
       ++tick;
       next_tick = static_cast<double>(tick) * Tc;
     } else if (continuous) {
