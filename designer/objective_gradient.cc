@@ -279,7 +279,7 @@ void TrackingObjective::RunAdjointPass(int i, const ScheduleFamily& family, cons
         }
       }
     }
-    // The update in double, as ControlUpdate() makes it.
+    // What the update reads, as in ControlUpdate() (the same noise draw).
     TickInputs in;
     in.period_s = period_s;
     in.t_s = t;

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <string>
@@ -100,7 +101,10 @@ double Scale(const std::vector<double>& v, std::size_t begin, std::size_t end) {
   return s;
 }
 
-void ExpectSameGradient(const DesignProblem& p, const ScheduleFamily& f, unsigned seed) {
+// `peak_varies`: the scenario whose peak contact force depends on the gains
+// (a real test of that row).
+void ExpectSameGradient(const DesignProblem& p, const ScheduleFamily& f, unsigned seed,
+                        int peak_varies = 0) {
   const std::vector<double> x = Point(f, p, seed);
   const Result fwd = GradientAt(p, f, x, TrackingObjective::GradientMode::kForward, 2);
   const Result adj = GradientAt(p, f, x, TrackingObjective::GradientMode::kAdjoint, 2);
@@ -118,7 +122,8 @@ void ExpectSameGradient(const DesignProblem& p, const ScheduleFamily& f, unsigne
           << "limit row " << row << ", " << f.names()[j];
   }
   // The peak force does depend on the gains (a real test of that row).
-  EXPECT_GT(Scale(fwd.limits, 0, n), 0.0);
+  const std::size_t peak_row = 4 * static_cast<std::size_t>(peak_varies);
+  EXPECT_GT(Scale(fwd.limits, peak_row * n, (peak_row + 1) * n), 0.0);
 }
 
 TEST(ObjectiveGradient, AdjointEqualsForwardModeOnADiagonalHarmonicFamily) {
@@ -157,6 +162,44 @@ TEST(ObjectiveGradient, AdjointEqualsForwardModeWithoutForceFeedback) {
   ScheduleFamilyOptions o{1, MatrixStructure::kDiagonal};
   o.switched = true;
   ExpectSameGradient(p, ScheduleFamily(o, p.bounds, p.omega_rad_per_s()), 12);
+}
+
+// Torque limits below what the controllers ask for: the held torque
+// saturates at some ticks (a clipped entry of an update has no derivative)
+// and the max torque rows sit at the limit.
+TEST(ObjectiveGradient, AdjointEqualsForwardModeWhileTheTorqueSaturates) {
+  DesignProblem p = Problem();
+  const ScheduleFamily f({1, MatrixStructure::kDiagonal}, p.bounds, p.omega_rad_per_s());
+  const std::vector<double> x = Point(f, p, 13);
+  std::array<double, 3> unsaturated{};
+  {
+    ThreadPool pool(1);
+    const Evaluation e = TrackingObjective(p, 1e-3, &pool).Evaluate(f, x.data());
+    ASSERT_TRUE(e.ok);
+    unsaturated = e.max_torque_Nm;
+  }
+  // The leg's limits, which every scenario's plant shares.
+  for (int j = 0; j < 3; ++j) p.leg.torque_limit_Nm[j] = 0.8 * unsaturated[j];
+  for (auto& d : p.scenarios) d.scenario.plant.torque_limit_Nm = p.leg.torque_limit_Nm;
+  {
+    ThreadPool pool(1);
+    const Evaluation e = TrackingObjective(p, 1e-3, &pool).Evaluate(f, x.data());
+    ASSERT_TRUE(e.ok);
+    for (int j = 0; j < 3; ++j) EXPECT_EQ(e.max_torque_Nm[j], p.leg.torque_limit_Nm[j]);
+  }
+  ExpectSameGradient(p, f, 13);
+}
+
+// The default problem (its two 500 Hz observer scenarios at the 1 ms step,
+// 5 s in all): the default harmonic family and the switched baseline, the
+// two families `vic design` differentiates by the adjoint. Its first
+// scenario's contact force is a constant; the second's peak varies.
+TEST(ObjectiveGradient, AdjointEqualsForwardModeOnTheDefaultProblem) {
+  const DesignProblem p = io::DefaultDesignProblem();
+  ExpectSameGradient(p, ScheduleFamily(p.family, p.bounds, p.omega_rad_per_s()), 14, 1);
+  ScheduleFamilyOptions o{0, MatrixStructure::kDiagonal};
+  o.switched = true;
+  ExpectSameGradient(p, ScheduleFamily(o, p.bounds, p.omega_rad_per_s()), 15, 1);
 }
 
 TEST(ObjectiveGradient, DoesNotDependOnTheThreadCount) {

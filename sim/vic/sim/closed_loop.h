@@ -7,6 +7,15 @@
 //
 // State: joint angles theta (rad), rates thetad (rad/s) and, with continuous
 // control and the observer, the observer state z (N).
+//
+// A fixed-rate controller (zero-order hold) changes its outputs only at a
+// tick: ClosedLoop::ControlUpdate() draws the noise, evaluates the model at
+// the measured state (MeasuredModel()) and makes the pure update
+// UpdateFrom() to the new observer state, held torque and force estimate
+// (HeldControl). Between ticks only theta and thetad move. The designer's
+// adjoint (designer/objective_gradient.cc) relies on both: it makes the
+// update itself from a tick hook, on scalars of its own (the update's
+// members are templated on their scalar U apart from the loop's T).
 
 #include <cmath>
 #include <random>
