@@ -2,12 +2,14 @@
 // the adjoint of the control loop against forward-mode Jets, which
 // differentiate the same discrete computation and so must agree to
 // round-off, for diagonal, full and switched families, with the observer,
-// noise, saturation and ground damping all active; its limit gradients;
-// its independence of the thread count; and which method is chosen.
+// noise, saturation and ground damping all active, and with exact and no
+// force feedback; its limit gradients; its independence of the thread
+// count; and which method is chosen.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <string>
@@ -28,7 +30,9 @@ namespace {
 // adjoint must carry: the observer's state and the held torque across
 // ticks, measurement noise, saturation, an initial error; and ground
 // damping in the first (whose jump at touch-down both methods hold fixed).
-DesignProblem Problem(bool continuous_second = false) {
+// `feedback` is the second scenario's force feedback (observer, exact or
+// none).
+DesignProblem Problem(bool continuous_second = false, const std::string& feedback = "observer") {
   std::string yaml = vic::testing::kReducedProblem;
   const std::string marker = "search:";
   const std::string second = std::string(R"(  - name: observer and noise
@@ -37,8 +41,8 @@ DesignProblem Problem(bool continuous_second = false) {
     environment: {kind: ground, ground: [{stiffness_N_per_m: 20000, height_m: -0.474}],
                   damping_N_s_per_m: 20}
     controller: {rate_Hz: )") +
-                             (continuous_second ? "0" : "500") +
-                             R"(, force_feedback: observer, torque_limits: true,
+                             (continuous_second ? "0" : "500") + ", force_feedback: " + feedback +
+                             R"(, torque_limits: true,
                  noise: {angle_rad: 1.0e-4, rate_rad_per_s: 1.0e-2}, seed: 3}
     integration: {duration_s: 0.35, dt_s: 1.0e-4, initial_position_error_m: [0.002, 0, -0.002]}
 )";
@@ -97,7 +101,10 @@ double Scale(const std::vector<double>& v, std::size_t begin, std::size_t end) {
   return s;
 }
 
-void ExpectSameGradient(const DesignProblem& p, const ScheduleFamily& f, unsigned seed) {
+// `peak_varies`: the scenario whose peak contact force depends on the gains
+// (a real test of that row).
+void ExpectSameGradient(const DesignProblem& p, const ScheduleFamily& f, unsigned seed,
+                        int peak_varies = 0) {
   const std::vector<double> x = Point(f, p, seed);
   const Result fwd = GradientAt(p, f, x, TrackingObjective::GradientMode::kForward, 2);
   const Result adj = GradientAt(p, f, x, TrackingObjective::GradientMode::kAdjoint, 2);
@@ -115,7 +122,8 @@ void ExpectSameGradient(const DesignProblem& p, const ScheduleFamily& f, unsigne
           << "limit row " << row << ", " << f.names()[j];
   }
   // The peak force does depend on the gains (a real test of that row).
-  EXPECT_GT(Scale(fwd.limits, 0, n), 0.0);
+  const std::size_t peak_row = 4 * static_cast<std::size_t>(peak_varies);
+  EXPECT_GT(Scale(fwd.limits, peak_row * n, (peak_row + 1) * n), 0.0);
 }
 
 TEST(ObjectiveGradient, AdjointEqualsForwardModeOnADiagonalHarmonicFamily) {
@@ -137,6 +145,63 @@ TEST(ObjectiveGradient, AdjointEqualsForwardModeOnASwitchedFamily) {
   ExpectSameGradient(p, ScheduleFamily(o, p.bounds, p.omega_rad_per_s()), 7);
 }
 
+// kExact feedback holds the plant's contact force at the tick, a function
+// of the measured state that the adjoint's update Jacobian must carry.
+TEST(ObjectiveGradient, AdjointEqualsForwardModeWithExactForceFeedback) {
+  const DesignProblem p = Problem(false, "exact");
+  ASSERT_EQ(p.scenarios[1].scenario.controller.force_feedback, sim::ForceFeedback::kExact);
+  ExpectSameGradient(
+      p, ScheduleFamily({1, MatrixStructure::kDiagonal}, p.bounds, p.omega_rad_per_s()), 10);
+  ExpectSameGradient(p, ScheduleFamily({1, MatrixStructure::kFull}, p.bounds, p.omega_rad_per_s()),
+                     11);
+}
+
+TEST(ObjectiveGradient, AdjointEqualsForwardModeWithoutForceFeedback) {
+  const DesignProblem p = Problem(false, "none");
+  ASSERT_EQ(p.scenarios[1].scenario.controller.force_feedback, sim::ForceFeedback::kNone);
+  ScheduleFamilyOptions o{1, MatrixStructure::kDiagonal};
+  o.switched = true;
+  ExpectSameGradient(p, ScheduleFamily(o, p.bounds, p.omega_rad_per_s()), 12);
+}
+
+// Torque limits below what the controllers ask for: the held torque
+// saturates at some ticks (a clipped entry of an update has no derivative)
+// and the max torque rows sit at the limit.
+TEST(ObjectiveGradient, AdjointEqualsForwardModeWhileTheTorqueSaturates) {
+  DesignProblem p = Problem();
+  const ScheduleFamily f({1, MatrixStructure::kDiagonal}, p.bounds, p.omega_rad_per_s());
+  const std::vector<double> x = Point(f, p, 13);
+  std::array<double, 3> unsaturated{};
+  {
+    ThreadPool pool(1);
+    const Evaluation e = TrackingObjective(p, 1e-3, &pool).Evaluate(f, x.data());
+    ASSERT_TRUE(e.ok);
+    unsaturated = e.max_torque_Nm;
+  }
+  // The leg's limits, which every scenario's plant shares.
+  for (int j = 0; j < 3; ++j) p.leg.torque_limit_Nm[j] = 0.8 * unsaturated[j];
+  for (auto& d : p.scenarios) d.scenario.plant.torque_limit_Nm = p.leg.torque_limit_Nm;
+  {
+    ThreadPool pool(1);
+    const Evaluation e = TrackingObjective(p, 1e-3, &pool).Evaluate(f, x.data());
+    ASSERT_TRUE(e.ok);
+    for (int j = 0; j < 3; ++j) EXPECT_EQ(e.max_torque_Nm[j], p.leg.torque_limit_Nm[j]);
+  }
+  ExpectSameGradient(p, f, 13);
+}
+
+// The default problem (its two 500 Hz observer scenarios at the 1 ms step,
+// 5 s in all): the default harmonic family and the switched baseline, the
+// two families `vic design` differentiates by the adjoint. Its first
+// scenario's contact force is a constant; the second's peak varies.
+TEST(ObjectiveGradient, AdjointEqualsForwardModeOnTheDefaultProblem) {
+  const DesignProblem p = io::DefaultDesignProblem();
+  ExpectSameGradient(p, ScheduleFamily(p.family, p.bounds, p.omega_rad_per_s()), 14, 1);
+  ScheduleFamilyOptions o{0, MatrixStructure::kDiagonal};
+  o.switched = true;
+  ExpectSameGradient(p, ScheduleFamily(o, p.bounds, p.omega_rad_per_s()), 15, 1);
+}
+
 TEST(ObjectiveGradient, DoesNotDependOnTheThreadCount) {
   const DesignProblem p = Problem();
   const ScheduleFamily f({2, MatrixStructure::kDiagonal}, p.bounds, p.omega_rad_per_s());
@@ -148,26 +213,43 @@ TEST(ObjectiveGradient, DoesNotDependOnTheThreadCount) {
   EXPECT_EQ(one.limits, three.limits);
 }
 
-// kCheapest: the adjoint costs ceil((12 + 9) / 4) = 6 passes per scenario for
-// a diagonal family, forward mode ceil(n / 4); each pass counts one
-// simulation. A continuous controller has no ticks: forward mode always.
+// kCheapest: the adjoint costs ceil(12 / 4) = 3 passes per fixed-rate
+// scenario whatever the family (its lanes are the 12 numbers a control
+// update holds), forward mode ceil(n / 4); each pass counts one simulation,
+// and a tie goes to forward mode. A continuous controller has no ticks:
+// forward mode always.
 TEST(ObjectiveGradient, TakesTheMethodWithFewerPasses) {
   const DesignProblem p = Problem();
   const ScheduleFamily big({4, MatrixStructure::kDiagonal}, p.bounds, p.omega_rad_per_s());
   const ScheduleFamily constant({0, MatrixStructure::kDiagonal}, p.bounds, p.omega_rad_per_s());
+  ScheduleFamilyOptions o{0, MatrixStructure::kDiagonal};
+  o.switched = true;
+  const ScheduleFamily switched(o, p.bounds, p.omega_rad_per_s());
   ASSERT_EQ(big.size(), 82);
   ASSERT_EQ(constant.size(), 10);
+  ASSERT_EQ(switched.size(), 20);
   EXPECT_EQ(GradientAt(p, big, Point(big, p, 9), TrackingObjective::GradientMode::kCheapest, 2)
                 .simulations,
-            2 * 6);
+            2 * 3);
   EXPECT_EQ(
       GradientAt(p, constant, Point(constant, p, 9), TrackingObjective::GradientMode::kCheapest, 2)
           .simulations,
       2 * 3);
+  EXPECT_EQ(
+      GradientAt(p, switched, Point(switched, p, 9), TrackingObjective::GradientMode::kCheapest, 2)
+          .simulations,
+      2 * 3);
+  {
+    ThreadPool pool(1);
+    TrackingObjective obj(p, 1e-3, &pool);
+    EXPECT_EQ(obj.DescribeGradient(big), "adjoint of the control loop");
+    EXPECT_EQ(obj.DescribeGradient(switched), "adjoint of the control loop");
+    EXPECT_EQ(obj.DescribeGradient(constant), "forward-mode AD");
+  }
   const DesignProblem mixed = Problem(/*continuous_second=*/true);
   const Result r =
       GradientAt(mixed, big, Point(big, mixed, 9), TrackingObjective::GradientMode::kAdjoint, 2);
-  EXPECT_EQ(r.simulations, 6 + 21);
+  EXPECT_EQ(r.simulations, 3 + 21);
   const Result fwd =
       GradientAt(mixed, big, Point(big, mixed, 9), TrackingObjective::GradientMode::kForward, 2);
   const double scale = Scale(fwd.gradient, 0, fwd.gradient.size());
