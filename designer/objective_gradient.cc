@@ -13,13 +13,13 @@
 // between and any new maximum of |f| or |tau_i|) is a function V_k of the
 // 12 numbers P_k = (theta, thetad, tau'_k, fhat'_k) alone, and
 // z_{k+1} = z'_k, tau_{k+1} = tau'_k. The forward passes run the scenario
-// on Jets whose lanes are P_k, reseeded after every update: 3 passes of
-// kJacobianLanes, whatever the family. They keep per interval the local
+// on Jets whose lanes are P_k, reseeded after every update: 12 /
+// kJacobianLanes passes (2 of 8 lanes), whatever the family. They keep per interval the local
 // Jacobian dV_k = d(theta, thetad)_{k+1}/dP_k and the gradient c_k of its
 // squared residuals, and per tick the update's Jacobian
 // dU_k = d(z', tau', fhat')/d(S_k, g_k), in Jet chunks spread over the
 // passes: each pass evaluates the controller's model on Jets once a tick,
-// for a chunk with two of the theta, thetad lanes, and takes the update's
+// for a chunk with its share of the theta, thetad lanes, and takes the update's
 // values from there; its other chunks reuse that model's values. The
 // backward sweep (lambda_k = dJ/dS_k, lambda_K = 0)
 //
@@ -109,15 +109,29 @@ Jet Seeded(double value, int lane, int chunk) {
 
 Vector3d Values(const Vec3<Jet>& v) { return {v[0].a, v[1].a, v[2].a}; }
 
-// The update's input lane in slot l of its Jet chunk c (-1: unused). Each
-// of the first kPasses chunks takes two of the kMovingRows lanes, so every
-// pass evaluates the controller's model on Jets exactly once a tick (and
-// takes the update's values from there); the others hold the rest in order.
+// The first kPasses update chunks split the kMovingRows lanes (theta,
+// thetad) and the held-state lanes (z, tau_old) evenly, so that every pass
+// evaluates the controller's model on Jets exactly once a tick (and takes
+// the update's values from there); the gain lanes follow in full chunks.
+constexpr int kMovingPerPass = kMovingRows / kPasses;
+constexpr int kHeldPerPass = (kStateLanes - kMovingRows) / kPasses;
+static_assert(kMovingPerPass * kPasses == kMovingRows &&
+                  kHeldPerPass * kPasses == kStateLanes - kMovingRows &&
+                  kMovingPerPass + kHeldPerPass <= kJacobianLanes,
+              "the first chunks hold an equal share of the moving and held-state lanes");
+
+// The update's Jet chunks for `gains` gain entries: the kPasses state
+// chunks, then the gains'.
+constexpr int UpdateChunks(int gains) { return kPasses + Chunks(gains); }
+
+// The update's input lane in slot l of its Jet chunk c (-1: unused).
 int UpdateLane(int chunk, int l, int update_lanes) {
-  static_assert(
-      2 * kPasses == kMovingRows && 2 * kPasses == kStateLanes - kMovingRows && kJacobianLanes == 4,
-      "the first chunks hold two moving and two held-state lanes each");
-  if (chunk < kPasses) return l < 2 ? 2 * chunk + l : kMovingRows + 2 * chunk + (l - 2);
+  if (chunk < kPasses) {
+    if (l < kMovingPerPass) return kMovingPerPass * chunk + l;
+    if (l < kMovingPerPass + kHeldPerPass)
+      return kMovingRows + kHeldPerPass * chunk + (l - kMovingPerPass);
+    return -1;
+  }
   const int lane = kStateLanes + (chunk - kPasses) * kJacobianLanes + l;
   return lane < update_lanes ? lane : -1;
 }
@@ -244,7 +258,7 @@ int TrackingObjective::AdjointPasses(int i, const ScheduleFamily& family) const 
 void TrackingObjective::RunAdjointPass(int i, const ScheduleFamily& family, const double* x,
                                        int chunk, AdjointPass* out) const {
   const std::vector<GainEntry> entries = GainEntries(family.structure());
-  const int update_chunks = Chunks(kStateLanes + static_cast<int>(entries.size()));
+  const int update_chunks = UpdateChunks(static_cast<int>(entries.size()));
   const ImpedanceScheduleT<double> s_d = family.Decode<double>(x);
   ImpedanceScheduleT<double> stance_d;
   if (family.switched()) stance_d = family.DecodeStance<double>(x);
@@ -334,7 +348,7 @@ void TrackingObjective::FinishAdjoint(int i, const ScheduleFamily& family, const
   const std::vector<GainEntry> entries = GainEntries(family.structure());
   const int G = static_cast<int>(entries.size());
   const int UL = kStateLanes + G;  // the update's input lanes
-  const int update_chunks = Chunks(UL);
+  const int update_chunks = UpdateChunks(G);
   const int K = static_cast<int>(passes[0].tick_s.size());
   const int N = family.harmonics();
   const int n = family.size();

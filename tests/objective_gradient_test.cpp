@@ -228,17 +228,23 @@ TEST(ObjectiveGradient, TakesTheMethodWithFewerPasses) {
   ASSERT_EQ(big.size(), 82);
   ASSERT_EQ(constant.size(), 10);
   ASSERT_EQ(switched.size(), 20);
+  // Passes per scenario: the adjoint's over the 12 post-update lanes, and
+  // forward mode's over the decision variables; the adjoint only when it
+  // needs fewer (kJacobianLanes 8: 2 against 11, 2 and 3).
+  auto chunks = [](int lanes) { return (lanes + kJacobianLanes - 1) / kJacobianLanes; };
+  const int adjoint = chunks(12);
+  auto cheapest = [&](const ScheduleFamily& f) { return std::min(adjoint, chunks(f.size())); };
   EXPECT_EQ(GradientAt(p, big, Point(big, p, 9), TrackingObjective::GradientMode::kCheapest, 2)
                 .simulations,
-            2 * 3);
+            2 * cheapest(big));
   EXPECT_EQ(
       GradientAt(p, constant, Point(constant, p, 9), TrackingObjective::GradientMode::kCheapest, 2)
           .simulations,
-      2 * 3);
+      2 * cheapest(constant));
   EXPECT_EQ(
       GradientAt(p, switched, Point(switched, p, 9), TrackingObjective::GradientMode::kCheapest, 2)
           .simulations,
-      2 * 3);
+      2 * cheapest(switched));
   {
     ThreadPool pool(1);
     TrackingObjective obj(p, 1e-3, &pool);
@@ -249,7 +255,7 @@ TEST(ObjectiveGradient, TakesTheMethodWithFewerPasses) {
   const DesignProblem mixed = Problem(/*continuous_second=*/true);
   const Result r =
       GradientAt(mixed, big, Point(big, mixed, 9), TrackingObjective::GradientMode::kAdjoint, 2);
-  EXPECT_EQ(r.simulations, 3 + 21);
+  EXPECT_EQ(r.simulations, adjoint + chunks(big.size()));  // the continuous one is forward
   const Result fwd =
       GradientAt(mixed, big, Point(big, mixed, 9), TrackingObjective::GradientMode::kForward, 2);
   const double scale = Scale(fwd.gradient, 0, fwd.gradient.size());
