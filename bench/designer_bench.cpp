@@ -90,8 +90,8 @@ BENCHMARK(BM_DefaultJacobian)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The search's unit of work: J and its exact gradient dJ/dx for the default
 // family (82 variables), no Jacobian formed, by each method: forward-mode
-// Jets (kJacobianLanes variables a pass: 21 passes per scenario) and the
-// adjoint of the control loop (3 passes per scenario, then the backward
+// Jets (kJacobianLanes variables a pass: 11 passes per scenario) and the
+// adjoint of the control loop (2 passes per scenario, then the backward
 // sweep), on 1 and 2 threads. Compare with BM_DefaultObjective (one plain
 // evaluation) for a gradient's cost in evaluations.
 void BM_DefaultObjectiveGradient(benchmark::State& state) {

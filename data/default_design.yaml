@@ -56,7 +56,7 @@ gait:
 # 82 decision variables. One harmonic cannot tell a 0.25 s swing from the
 # stance (its shortest feature is half a period); 4 resolve about 1/8 of the
 # cycle. Options and their cost (the gradient is an adjoint of the control
-# loop: 3 Jet passes per scenario for any family, diagonal or full,
+# loop: 2 Jet passes per scenario for any family, diagonal or full,
 # so more harmonics cost little more per evaluation; docs/design.md):
 #   harmonics: N     9 (2N + 1) + 1 variables diagonal (N = 1: 28, 2: 46,
 #                    4: 82, 8: 154); 0 = constant gains
