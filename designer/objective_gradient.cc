@@ -272,6 +272,13 @@ void TrackingObjective::RunAdjointPass(int i, const ScheduleFamily& family, cons
   // records never move while they grow.
   const std::size_t ticks =
       static_cast<std::size_t>(std::ceil(scenarios_[i].integration.duration_s / period_s)) + 2;
+  // `out` may hold a previous call's records (Gradient() keeps them for
+  // their capacity): start empty.
+  out->jacobian.clear();
+  out->local.clear();
+  out->update.clear();
+  out->tick_s.clear();
+  out->stance_gains.clear();
   out->jacobian.reserve(ticks * kMovingRows * kJacobianLanes);
   out->local.reserve(ticks * kJacobianLanes);
   out->update.reserve(ticks * UpdateChunksOfPass(chunk, update_chunks) * kUpdateRows *
@@ -489,7 +496,14 @@ bool TrackingObjective::Gradient(const ScheduleFamily& family, const double* x, 
   const int T = static_cast<int>(tasks.size());
   std::vector<Jet> sums(T, Jet(0.0));
   std::vector<Maxima<Jet>> maxima(T);
-  std::vector<AdjointPass> adjoint(T);
+  // The passes' records (megabytes) are kept from one call to the next on
+  // this thread: fresh ones cost a page fault per 4 KB on every call (about
+  // a tenth of a design's time in perf). RunAdjointPass() empties them.
+  // (A reference, for the pool's lambda: a thread_local named there would
+  // be each worker's own.)
+  thread_local std::vector<AdjointPass> kept;
+  if (kept.size() < static_cast<std::size_t>(T)) kept.resize(T);
+  std::vector<AdjointPass>& adjoint = kept;
   std::vector<ScenarioRun> runs(S);
   pool_->ParallelFor(T, [&](int task) {
     const Task& tk = tasks[task];
