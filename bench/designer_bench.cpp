@@ -119,25 +119,42 @@ BENCHMARK(BM_DefaultObjectiveGradient)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-void BM_CheapConstraints(benchmark::State& state) {
-  const DesignProblem& p = Problem();
-  vic::TrajectoryProfile profile;
-  vic::ComputeTrajectoryProfile(p.leg, vic::CycloidGait(p.gait), p.trajectory_step_s, &profile,
-                                nullptr);
-  const vic::design::ScheduleFamily family(p.family, p.bounds, p.omega_rad_per_s());
-  const vic::design::DesignConstraints c(p, family, profile, p.design_samples,
-                                         vic::design::ExtraMargins{});
+// The default problem's cheap constraints at its start, for the two
+// benchmarks below.
+struct CheapConstraintsAtStart {
+  CheapConstraintsAtStart()
+      : family(Problem().family, Problem().bounds, Problem().omega_rad_per_s()),
+        profile(Profile()),
+        constraints(Problem(), family, profile, Problem().design_samples,
+                    vic::design::ExtraMargins{}) {
+    family.Encode(Start(Problem()), &x, nullptr);
+  }
+  static vic::TrajectoryProfile Profile() {
+    const DesignProblem& p = Problem();
+    vic::TrajectoryProfile profile;
+    vic::ComputeTrajectoryProfile(p.leg, vic::CycloidGait(p.gait), p.trajectory_step_s, &profile,
+                                  nullptr);
+    return profile;
+  }
+  const vic::design::ScheduleFamily family;
+  const vic::TrajectoryProfile profile;
+  const vic::design::DesignConstraints constraints;
   std::vector<double> x;
-  family.Encode(Start(p), &x, nullptr);
+};
+
+void BM_CheapConstraints(benchmark::State& state) {
+  const CheapConstraintsAtStart f;
+  const vic::design::DesignConstraints& c = f.constraints;
   std::vector<double> g(c.size());
-  std::vector<double> jac(static_cast<std::size_t>(c.size()) * family.size());
+  std::vector<double> jac(static_cast<std::size_t>(c.size()) * f.family.size());
   const bool with_jacobian = state.range(0) != 0;
   for (auto _ : state) {
-    c.Evaluate(x.data(), g.data(), with_jacobian ? jac.data() : nullptr);
+    c.Evaluate(f.x.data(), g.data(), with_jacobian ? jac.data() : nullptr);
     benchmark::DoNotOptimize(g);
   }
-  state.SetLabel(std::to_string(c.size()) + " constraints, " + std::to_string(p.design_samples) +
-                 " design samples, " + std::to_string(profile.samples()) + " gait samples" +
+  state.SetLabel(std::to_string(c.size()) + " constraints, " +
+                 std::to_string(Problem().design_samples) + " design samples, " +
+                 std::to_string(f.profile.samples()) + " gait samples" +
                  (with_jacobian ? ", with Jacobian" : ""));
 }
 BENCHMARK(BM_CheapConstraints)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
@@ -145,21 +162,14 @@ BENCHMARK(BM_CheapConstraints)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 // What the chain-rule Jacobian above replaced: forward-mode Jets through the
 // whole sample pass, kJacobianLanes variables at a time (the tests' reference).
 void BM_CheapConstraintsForwardModeJacobian(benchmark::State& state) {
-  const DesignProblem& p = Problem();
-  vic::TrajectoryProfile profile;
-  vic::ComputeTrajectoryProfile(p.leg, vic::CycloidGait(p.gait), p.trajectory_step_s, &profile,
-                                nullptr);
-  const vic::design::ScheduleFamily family(p.family, p.bounds, p.omega_rad_per_s());
-  const vic::design::DesignConstraints c(p, family, profile, p.design_samples,
-                                         vic::design::ExtraMargins{});
-  std::vector<double> x;
-  family.Encode(Start(p), &x, nullptr);
+  const CheapConstraintsAtStart f;
+  const int n = f.family.size();
   using Jet = ceres::Jet<double, vic::design::kJacobianLanes>;
-  std::vector<Jet> xj(family.size()), gj(c.size());
+  std::vector<Jet> xj(n), gj(f.constraints.size());
   for (auto _ : state) {
-    for (int chunk = 0; chunk * vic::design::kJacobianLanes < family.size(); ++chunk) {
-      vic::SeedJetChunk<vic::design::kJacobianLanes>(x.data(), family.size(), chunk, xj.data());
-      c.Evaluate<Jet>(family.Decode<Jet>(xj.data()), gj.data());
+    for (int chunk = 0; chunk * vic::design::kJacobianLanes < n; ++chunk) {
+      vic::SeedJetChunk<vic::design::kJacobianLanes>(f.x.data(), n, chunk, xj.data());
+      f.constraints.Evaluate<Jet>(f.family.Decode<Jet>(xj.data()), gj.data());
     }
     benchmark::DoNotOptimize(gj);
   }
