@@ -13,6 +13,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -517,10 +518,29 @@ TEST(OutputCli, AnInterruptedRunStopsGnuplotAndLeavesNothing) {
   }
 }
 
+// Waits `seconds` for `child` to end by itself, then sends it `sig` and reaps
+// it. Returns the seconds the child took if it ended before the signal was
+// due, or a negative number if it was signalled.
+double EndedOrSignalled(pid_t child, double seconds, int sig, int* status) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto due = t0 + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < due) {
+    if (::waitpid(child, status, WNOHANG) == child) {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ::kill(child, sig);
+  ::waitpid(child, status, 0);
+  return -1.0;
+}
+
 // SIGTERM at moments spread over a `vic design` (with its plots: gnuplot
 // runs near the end), fresh and over a complete set: the folder holds
 // nothing or a complete, consistent set, and no staging is left at once,
-// without a later run to clean up.
+// without a later run to clean up. The moments are fractions of a first
+// whole run; a run that ends before its moment (the first one was slowed by
+// a neighbouring test) shortens that estimate and is tried once more.
 TEST(OutputCli, ASigtermedDesignLeavesNothingOrTheCompleteSetAndNoStaging) {
   TempDir dir("ocli_term");
   const std::string problem = dir / "problem.yaml";
@@ -534,7 +554,7 @@ TEST(OutputCli, ASigtermedDesignLeavesNothingOrTheCompleteSetAndNoStaging) {
   const pid_t full = Spawn(args(dir / "full", false));
   int status = 0;
   ::waitpid(full, &status, 0);
-  const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the reduced design failed";
   ASSERT_TRUE(NothingOrComplete(dir / "full"));
   const std::vector<double> moments = KillMoments({0.1, 0.5, 0.9, 0.97});
@@ -542,22 +562,24 @@ TEST(OutputCli, ASigtermedDesignLeavesNothingOrTheCompleteSetAndNoStaging) {
   int signalled = 0, n = 0;
   for (double m : moments) {
     for (bool rerun : {false, true}) {
-      const std::string out = rerun ? dir / "full" : dir / ("fresh" + std::to_string(n++));
-      const pid_t child = Spawn(args(out, rerun));
-      std::this_thread::sleep_for(std::chrono::duration<double>(m * run_s));
-      ::kill(child, SIGTERM);
-      ::waitpid(child, &status, 0);
-      const bool by_signal = WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM;
-      signalled += by_signal;
-      EXPECT_TRUE(by_signal || (WIFEXITED(status) && WEXITSTATUS(status) == 0))
-          << "status " << status << " at " << m << " of a run";
-      EXPECT_TRUE(NothingOrComplete(out)) << "SIGTERM at " << m << " of a run";
-      if (rerun) {
-        EXPECT_TRUE(fs::exists(dir / "full/certificate.json"));
-      } else if (by_signal) {
-        EXPECT_FALSE(fs::exists(out)) << "an empty folder at " << m;
+      for (int attempt = 0; attempt < 2; ++attempt) {
+        const std::string out = rerun ? dir / "full" : dir / ("fresh" + std::to_string(n++));
+        const pid_t child = Spawn(args(out, rerun));
+        const double ended_after = EndedOrSignalled(child, m * run_s, SIGTERM, &status);
+        const bool by_signal = WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM;
+        signalled += by_signal;
+        EXPECT_TRUE(by_signal || (WIFEXITED(status) && WEXITSTATUS(status) == 0))
+            << "status " << status << " at " << m << " of a run";
+        EXPECT_TRUE(NothingOrComplete(out)) << "SIGTERM at " << m << " of a run";
+        if (rerun) {
+          EXPECT_TRUE(fs::exists(dir / "full/certificate.json"));
+        } else if (by_signal) {
+          EXPECT_FALSE(fs::exists(out)) << "an empty folder at " << m;
+        }
+        EXPECT_TRUE(NoStaging(dir.str())) << "SIGTERM at " << m << " of a run";
+        if (ended_after < 0.0) break;
+        run_s = std::min(run_s, ended_after);
       }
-      EXPECT_TRUE(NoStaging(dir.str())) << "SIGTERM at " << m << " of a run";
     }
   }
   // Half the runs: the last moments may fall after a run's end.
