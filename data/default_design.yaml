@@ -161,6 +161,7 @@ search:
   seed: 1
   gradient_method: ccsaq    # NLopt LD_CCSAQ (or slsqp, mma: docs/design.md compares them)
   gradient_evaluations: 30  # from each start, exact gradients
+  screening_evaluations: 0  # N > 0: each start gets N first, then the best point reached the 30
   best_point_restarts: 1    # then from the best point once more, with a fresh local model
   random_starts: 2          # seeded starts besides the default and the baselines
   local_evaluations: 0      # NLopt LN_COBYLA polish afterwards (0 = none)

@@ -113,6 +113,8 @@ bool SearchOptions::IsValid(std::string* error) const {
       !count("random_starts", random_starts, kMaxRandomStarts, "") ||
       !count("local_evaluations", local_evaluations, kMaxLocalEvaluations, "") ||
       !count("best_point_restarts", best_point_restarts, kMaxBestPointRestarts, "") ||
+      !count("screening_evaluations", screening_evaluations, kMaxScreeningEvaluations,
+             " (0 = no screening)") ||
       !count("threads", threads, kMaxThreads, " (0 = all cores)"))
     return false;
   if (!(std::isfinite(design_dt_s) && design_dt_s >= 0.0))

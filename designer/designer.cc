@@ -78,6 +78,7 @@ FamilyDesign DesignFamily(const DesignProblem& problem, const ScheduleFamilyOpti
     in.random_starts = round == 0 ? problem.search.random_starts : 0;
     in.gradient_evaluations = problem.search.gradient_evaluations;
     in.best_point_restarts = problem.search.best_point_restarts;
+    in.screening_evaluations = problem.search.screening_evaluations;
     in.label = round == 0 ? label : label + " (round " + std::to_string(round + 1) + ")";
     const SearchResult s = RunSearch(in, progress);
     for (StageReport stage : s.stages) {

@@ -96,11 +96,27 @@ SearchResult RunSearch(const SearchInput& in, const ProgressCallback& progress) 
                                          (state.best().feasible ? "" : "; none feasible")));
   result.start_objective_m = state.best_objective_m();
 
+  // Screening: every start gets a short stage and only the best point they
+  // reach the whole budget.
+  const bool screening = repaired.size() > 1 && in.screening_evaluations > 0 &&
+                         in.screening_evaluations < in.gradient_evaluations;
   for (std::size_t k = 0; k < repaired.size(); ++k) {
     if (state.OutOfTime() || in.gradient_evaluations <= 0) break;
-    state.BeginStage("gradient from start " + std::to_string(k + 1), GradientAlgorithm(in));
-    const std::string stop = GradientStage(&state, repaired[k], in.gradient_evaluations);
+    state.BeginStage(
+        "gradient from start " + std::to_string(k + 1) + (screening ? " (screen)" : ""),
+        GradientAlgorithm(in));
+    const std::string stop = GradientStage(
+        &state, repaired[k], screening ? in.screening_evaluations : in.gradient_evaluations);
     result.stages.push_back(state.EndStage(stop));
+  }
+  if (screening && !state.OutOfTime()) {
+    const std::vector<double> from =
+        state.best().feasible ? state.best().x : state.least_violating().x;
+    if (!from.empty()) {
+      state.BeginStage("gradient from the best screened point", GradientAlgorithm(in));
+      const std::string stop = GradientStage(&state, from, in.gradient_evaluations);
+      result.stages.push_back(state.EndStage(stop));
+    }
   }
   for (int r = 0; r < in.best_point_restarts; ++r) {
     if (state.OutOfTime() || in.gradient_evaluations <= 0 || !state.best().feasible) break;

@@ -94,7 +94,8 @@ design::StartGains ReadStart(const YamlNode& node) {
 
 void ReadSearch(const YamlNode& node, design::SearchOptions* o) {
   node.CheckKeys({"seed", "gradient_method", "gradient_evaluations", "best_point_restarts",
-                  "random_starts", "local_evaluations", "threads", "design_dt_s", "max_seconds"});
+                  "screening_evaluations", "random_starts", "local_evaluations", "threads",
+                  "design_dt_s", "max_seconds"});
   if (const auto v = node.Optional("seed")) o->seed = v->Unsigned();
   if (const auto v = node.Optional("gradient_method")) {
     std::vector<std::string> names;
@@ -104,6 +105,8 @@ void ReadSearch(const YamlNode& node, design::SearchOptions* o) {
   }
   if (const auto v = node.Optional("best_point_restarts"))
     o->best_point_restarts = ReadCount(*v, design::kMaxBestPointRestarts);
+  if (const auto v = node.Optional("screening_evaluations"))
+    o->screening_evaluations = ReadCount(*v, design::kMaxScreeningEvaluations);
   if (const auto v = node.Optional("gradient_evaluations"))
     o->gradient_evaluations = ReadCount(*v, design::kMaxGradientEvaluations);
   if (const auto v = node.Optional("random_starts"))

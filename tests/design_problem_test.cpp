@@ -100,6 +100,8 @@ TEST(DesignProblem, CountsBeyondTheirLimitsAreRefusedByTheLibraryAndTheReader) {
        [](DesignProblem* p) { p->search.threads = kMaxThreads + 1; }},
       {"search: {gradient_evaluations: 100001}\n", "gradient_evaluations",
        [](DesignProblem* p) { p->search.gradient_evaluations = kMaxGradientEvaluations + 1; }},
+      {"search: {screening_evaluations: 100001}\n", "screening_evaluations",
+       [](DesignProblem* p) { p->search.screening_evaluations = kMaxScreeningEvaluations + 1; }},
       {"search: {best_point_restarts: 101}\n", "best_point_restarts",
        [](DesignProblem* p) { p->search.best_point_restarts = kMaxBestPointRestarts + 1; }},
       {"search: {local_evaluations: 1000001}\n", "local_evaluations",

@@ -41,14 +41,18 @@ TEST(DesignProblem, LoaderReadsTheGradientMethodAndNamesTheChoices) {
                                                             {"slsqp", GradientMethod::kSlsqp},
                                                             {"mma", GradientMethod::kMma}};
   for (const auto& [name, method] : methods) {
-    const DesignProblem p = io::ReadDesignProblem(io::YamlNode::LoadString(
-        base + "search: {gradient_method: " + name + ", best_point_restarts: 3}\n", "m.yaml"));
+    const DesignProblem p =
+        io::ReadDesignProblem(io::YamlNode::LoadString(base + "search: {gradient_method: " + name +
+                                                           ", best_point_restarts: 3, "
+                                                           "screening_evaluations: 7}\n",
+                                                       "m.yaml"));
     EXPECT_EQ(p.search.gradient_method, method) << name;
     EXPECT_STREQ(GradientMethodName(method), name);
     GradientMethod parsed = GradientMethod::kCcsaq;
     EXPECT_TRUE(ParseGradientMethod(name, &parsed));
     EXPECT_EQ(parsed, method);
     EXPECT_EQ(p.search.best_point_restarts, 3);
+    EXPECT_EQ(p.search.screening_evaluations, 7);
   }
   try {
     io::ReadDesignProblem(

@@ -5,6 +5,7 @@
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -74,6 +75,58 @@ TEST_P(Search, NeverLosesItsFeasibleStartAndEndsFeasible) {
     EXPECT_EQ(r.stages[i].algorithm.rfind(GradientMethodAlgorithm(GetParam()), 0), 0u)
         << r.stages[i].algorithm;
   }
+}
+
+// With several starts and a screen of k evaluations, every start's stage
+// spends at most k gradient evaluations, the best point they reach then gets
+// the whole budget, and nothing screens a single start.
+TEST(SearchScreening, EveryStartGetsTheScreenAndTheBestPointTheWholeBudget) {
+  DesignProblem p = ReducedDesignProblem();
+  const TrajectoryProfile profile = Profile(p);
+  ThreadPool pool(2);
+  const ScheduleFamily f(p.family, p.bounds, p.omega_rad_per_s());
+  const DesignConstraints c(p, f, profile, p.design_samples, ExtraMargins{});
+  const TrackingObjective obj(p, p.search.design_dt_s, &pool);
+  std::vector<double> start;
+  ASSERT_TRUE(f.Encode(ConstantSchedule(0.2 * Matrix3d::Identity(), 24 * Matrix3d::Identity(),
+                                        8000 * Matrix3d::Identity(), 5, p.omega_rad_per_s()),
+                       &start, nullptr));
+  SearchInput in;
+  in.problem = &p;
+  in.family = &f;
+  in.constraints = &c;
+  in.objective = &obj;
+  in.starts = {start};
+  in.random_starts = 2;
+  in.gradient_evaluations = 12;
+  in.screening_evaluations = 4;
+  in.label = "test";
+  const SearchResult r = RunSearch(in, [](const SearchProgress&) {});
+  ASSERT_TRUE(r.feasible);
+  // start, three screens, the continuation.
+  ASSERT_EQ(r.stages.size(), 5u);
+  double best_screened = r.stages[0].objective_after_m;
+  for (int k = 1; k <= 3; ++k) {
+    const StageReport& s = r.stages[k];
+    EXPECT_EQ(s.stage, "gradient from start " + std::to_string(k) + " (screen)");
+    // One cheap-constraint evaluation per gradient evaluation.
+    EXPECT_GE(s.cheap_rejections, 1);
+    EXPECT_LE(s.cheap_rejections, in.screening_evaluations) << s.stage;
+    best_screened = std::min(best_screened, s.objective_after_m);
+  }
+  const StageReport& go_on = r.stages[4];
+  EXPECT_EQ(go_on.stage, "gradient from the best screened point");
+  EXPECT_EQ(go_on.objective_before_m, best_screened);
+  EXPECT_GT(go_on.cheap_rejections, in.screening_evaluations);
+  EXPECT_LE(go_on.cheap_rejections, in.gradient_evaluations);
+  EXPECT_LE(r.evaluation.objective_m(), best_screened);
+
+  // One start: the whole budget at once, no screen.
+  in.random_starts = 0;
+  const SearchResult one = RunSearch(in, [](const SearchProgress&) {});
+  ASSERT_EQ(one.stages.size(), 2u);
+  EXPECT_EQ(one.stages[1].stage, "gradient from start 1");
+  EXPECT_GT(one.stages[1].cheap_rejections, in.screening_evaluations);
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, Search,

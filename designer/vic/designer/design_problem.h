@@ -44,7 +44,9 @@ inline constexpr int kMaxGradientEvaluations = 100000;  ///< search.gradient_eva
 inline constexpr int kMaxRandomStarts = 1000;           ///< search.random_starts
 inline constexpr int kMaxLocalEvaluations = 1000000;    ///< search.local_evaluations
 inline constexpr int kMaxBestPointRestarts = 100;       ///< search.best_point_restarts
-inline constexpr int kMaxThreads = 1024;                ///< search.threads
+inline constexpr int kMaxScreeningEvaluations =
+    kMaxGradientEvaluations;              ///< search.screening_evaluations
+inline constexpr int kMaxThreads = 1024;  ///< search.threads
 
 /// Shape of every coefficient matrix of H, D and K.
 enum class MatrixStructure {
@@ -191,6 +193,14 @@ struct SearchOptions {
   /// each with gradient_evaluations and a fresh local model; they end at the
   /// first that does not improve the best point by 0.1 %.
   int best_point_restarts = 1;
+  /// Screening: with several starts, each one's gradient stage first gets
+  /// only this many evaluations; the best point they reach then gets the
+  /// whole gradient_evaluations (before the best-point restarts). 0, or a
+  /// value not below gradient_evaluations, gives every start the whole
+  /// budget. On the default problem a screen of 10 made the result the same
+  /// for seeds 1-5 (the random starts never won a screen) at about 1.2 times
+  /// the time (docs/design.md).
+  int screening_evaluations = 0;
   /// Seeded starts added around the first start of each family's search.
   int random_starts = 2;
   /// Derivative-free polish (NLopt LN_COBYLA) after the gradient stage:

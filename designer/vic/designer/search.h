@@ -15,6 +15,9 @@
 //    eigenvalue sensitivity d lambda = v^T dS v through a soft minimum over
 //    each run of samples (design_constraints.h), of the scenario limits by
 //    differentiating each run's maximum where it occurs.
+//  - with several starts and SearchInput::screening_evaluations > 0, the
+//    stages from the starts are screens of that many evaluations, and the
+//    best point they reach goes on with the whole budget.
 //  - SearchInput::best_point_restarts more gradient stages from the best
 //    point, each with a fresh local model, until one gains less than 0.1 %.
 //  - optionally (SearchOptions::local_evaluations > 0) a derivative-free
@@ -77,6 +80,10 @@ struct SearchInput {
   int gradient_evaluations = 40;
   /// Gradient stages from the best point after the starts' (SearchOptions).
   int best_point_restarts = 0;
+  /// With more than one start: each start's stage gets this many
+  /// evaluations, then the best point reached gets gradient_evaluations
+  /// (SearchOptions::screening_evaluations); 0 = no screening.
+  int screening_evaluations = 0;
   /// Run the derivative-free polish when SearchOptions::local_evaluations > 0.
   bool derivative_free = true;
   std::string label;  ///< for progress reports

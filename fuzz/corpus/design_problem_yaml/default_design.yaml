@@ -56,7 +56,7 @@ gait:
 # 82 decision variables. One harmonic cannot tell a 0.25 s swing from the
 # stance (its shortest feature is half a period); 4 resolve about 1/8 of the
 # cycle. Options and their cost (the gradient is an adjoint of the control
-# loop: 6 Jet passes per scenario for any diagonal family, 8 for a full one,
+# loop: 2 Jet passes per scenario for any family, diagonal or full,
 # so more harmonics cost little more per evaluation; docs/design.md):
 #   harmonics: N     9 (2N + 1) + 1 variables diagonal (N = 1: 28, 2: 46,
 #                    4: 82, 8: 154); 0 = constant gains
@@ -161,6 +161,7 @@ search:
   seed: 1
   gradient_method: ccsaq    # NLopt LD_CCSAQ (or slsqp, mma: docs/design.md compares them)
   gradient_evaluations: 30  # from each start, exact gradients
+  screening_evaluations: 0  # N > 0: each start gets N first, then the best point reached the 30
   best_point_restarts: 1    # then from the best point once more, with a fresh local model
   random_starts: 2          # seeded starts besides the default and the baselines
   local_evaluations: 0      # NLopt LN_COBYLA polish afterwards (0 = none)
