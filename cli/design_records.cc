@@ -73,6 +73,7 @@ io::FamilySummary FamilyOf(const char* name, const char* label,
   s.validation_objective_m = f.validation_objective_m();
   s.design_objective_m = f.design_objective_m;
   s.tightening_rounds = f.tightening_rounds;
+  s.tightenings = f.tightenings;
   s.design_samples = f.design_samples;
   s.simulations = f.simulations;
   s.seconds = f.seconds;

@@ -9,6 +9,7 @@
 #include "vic/designer/objective.h"
 #include "vic/designer/schedule_family.h"
 #include "vic/designer/thread_pool.h"
+#include "vic/format_number.h"
 #include "vic/sim/closed_loop.h"
 
 namespace vic::design {
@@ -115,36 +116,60 @@ FamilyDesign DesignFamily(const DesignProblem& problem, const ScheduleFamilyOpti
     if (d.assessment.accepted() || round >= problem.acceptance.max_tightening_rounds) break;
 
     bool tightened = false, refine_samples = false;
+    // What this round tightens, for the report (one line each).
+    std::vector<std::string> why;
+    const std::string next_round = "round " + std::to_string(round + 2) + ": ";
     for (const ConditionResult& r : d.assessment.results) {
       const bool passing = r.verdict == Verdict::kCertified || r.verdict == Verdict::kSampledOk;
       if (passing || r.id == ConditionId::kT1) continue;  // Theorem 1 is the observer's, not ours
       const double deficit = std::max(0.0, -r.worst_margin);
-      extra[ExtraMarginIndex(r.id)] +=
-          std::max(2.0 * deficit, kMinimumRaise * ConditionScale(problem, r.id));
+      const double raise = std::max(2.0 * deficit, kMinimumRaise * ConditionScale(problem, r.id));
+      extra[ExtraMarginIndex(r.id)] += raise;
+      const std::string unit = ConditionUnit(r.id);
+      why.push_back(next_round + ConditionName(r.id) + " " + VerdictName(r.verdict) +
+                    " (the certifier's worst margin " + FormatNumber(r.worst_margin, "%.4g") + " " +
+                    unit + " at t = " + FormatNumber(r.worst_margin_time_s, "%.4g") +
+                    " s): its margin in the search raised by " + FormatNumber(raise, "%.4g") + " " +
+                    unit + " to " +
+                    FormatNumber(problem.eps + extra[ExtraMarginIndex(r.id)], "%.4g") + " " + unit);
       tightened = true;
       refine_samples = refine_samples || IsScheduleCondition(r.id);
     }
-    if (refine_samples) samples *= 2;
+    if (refine_samples) {
+      why.push_back(next_round + "design samples per period " + std::to_string(samples) + " -> " +
+                    std::to_string(2 * samples));
+      samples *= 2;
+    }
     const Evaluation& v = d.assessment.validation;
     if (!v.ok) break;  // a fine-step run diverged: nothing to tighten
     // A limit the validation run exceeds: the search's copy shrinks by the
     // ratio of the search's peak to the validation's.
-    auto tighten = [&](double searched, double validated, double limit, double* design_limit) {
+    auto tighten = [&](double searched, double validated, double limit, double* design_limit,
+                       const std::string& what, const char* unit, std::size_t scenario) {
       if (!(validated > limit)) return;
       *design_limit = std::min(*design_limit, limit * searched / validated * (1.0 - kLimitBackoff));
+      why.push_back(next_round + "validation of '" + problem.scenarios[scenario].scenario.name +
+                    "': " + what + " " + FormatNumber(validated, "%.4g") + " " + unit +
+                    " > limit " + FormatNumber(limit, "%.4g") + " " + unit + " (" +
+                    FormatNumber(searched, "%.4g") + " " + unit +
+                    " at the search's step): the search's limit now " +
+                    FormatNumber(*design_limit, "%.4g") + " " + unit);
       tightened = true;
     };
     for (std::size_t i = 0; i < v.runs.size(); ++i) {
       const ScenarioRun& searched = s.evaluation.runs[i];
       const ScenarioRun& validated = v.runs[i];
       tighten(searched.peak_contact_force_N, validated.peak_contact_force_N,
-              problem.limits.peak_contact_force_N, &work.limits.peak_contact_force_N);
+              problem.limits.peak_contact_force_N, &work.limits.peak_contact_force_N,
+              "peak contact force", "N", i);
       for (int j = 0; j < 3; ++j) {
         tighten(searched.max_torque_Nm[j], validated.max_torque_Nm[j],
-                problem.limits.max_torque_Nm[j], &work.limits.max_torque_Nm[j]);
+                problem.limits.max_torque_Nm[j], &work.limits.max_torque_Nm[j],
+                "max |tau_" + std::to_string(j + 1) + "|", "N m", i);
       }
     }
     if (!tightened) break;
+    d.tightenings.insert(d.tightenings.end(), why.begin(), why.end());
     ++d.tightening_rounds;
     starts = {s.x};
   }

@@ -87,6 +87,7 @@ void PrintFamily(std::ostream& o, const FamilySummary& f) {
         << (f.tightening_rounds == 1 ? "" : "s") << ")";
     o << "\n";
   }
+  for (const std::string& t : f.tightenings) o << "      - " << t << "\n";
   for (std::size_t i = 0; i < f.verdicts.runs.size(); ++i) {
     const ValidationRun& r = f.verdicts.runs[i];
     o << "    validation run " << i + 1;
@@ -217,6 +218,7 @@ nlohmann::json DesignReportJson(const DesignSummary& s) {
          f.accepted || !f.certifiable ? Number(f.validation_objective_m) : nlohmann::json(nullptr)},
         {"design_objective_m", f.feasible ? Number(f.design_objective_m) : nlohmann::json(nullptr)},
         {"tightening_rounds", f.tightening_rounds},
+        {"tightenings", f.tightenings},
         {"design_samples", f.design_samples},
         {"simulations", f.simulations},
         {"seconds", f.seconds},

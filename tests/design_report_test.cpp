@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -109,6 +110,36 @@ TEST(DesignReport, JsonHasEveryFamilyItsScoreAndNullsForWhatDoesNotApply) {
   EXPECT_EQ(c.schedules[2].name, "switched");
   EXPECT_FALSE(c.schedules[2].certified);
   EXPECT_DOUBLE_EQ(c.ratio_designed_to_switched, 0.8 / 0.7);
+}
+
+TEST(DesignReport, EachTighteningRoundIsListedUnderItsFamilyInTextAndJson) {
+  DesignSummary s = Summary(0.8, 0.7);
+  s.families[0].tightening_rounds = 1;
+  s.families[0].tightenings = {"round 2: C4 violated (a witness)",
+                               "round 2: design samples per period 64 -> 128"};
+  const std::string r = FormatDesignReport(s);
+  const std::size_t rounds = r.find("(after 1 tightening round)");
+  const std::size_t first = r.find("      - round 2: C4 violated (a witness)\n");
+  const std::size_t second = r.find("      - round 2: design samples per period 64 -> 128\n");
+  ASSERT_NE(rounds, std::string::npos) << r;
+  ASSERT_NE(first, std::string::npos) << r;
+  ASSERT_NE(second, std::string::npos) << r;
+  // Under the designed family's certification line, in order, before
+  // whatever the report prints next.
+  const std::size_t header = r.find("designed variable schedule (");
+  ASSERT_NE(header, std::string::npos) << r;
+  std::size_t next = r.size();
+  for (const char* h : {"best constant schedule (", "best switched schedule (", "paper Table 1"}) {
+    const std::size_t at = r.find(h, header);
+    if (at != std::string::npos) next = std::min(next, at);
+  }
+  EXPECT_LT(header, rounds);
+  EXPECT_LT(rounds, first);
+  EXPECT_LT(first, second);
+  EXPECT_LT(second, next);
+  const nlohmann::json j = DesignReportJson(s);
+  EXPECT_EQ(j["designed"]["tightenings"], nlohmann::json(s.families[0].tightenings));
+  EXPECT_TRUE(j["constant"]["tightenings"].empty());
 }
 
 TEST(DesignReport, NumbersForPeople) {

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@
 #include "vic/designer/objective.h"
 #include "vic/designer/schedule_family.h"
 #include "vic/designer/thread_pool.h"
+#include "vic/io/design_problem_yaml.h"
 
 namespace vic::design {
 namespace {
@@ -77,6 +79,43 @@ TEST(Design, ReducedProblemIsCertifiedAndNoWorseThanConstant) {
   bool a3 = false;
   for (const std::string& why : r.paper.reasons) a3 = a3 || why.rfind("A3.lower", 0) == 0;
   EXPECT_TRUE(a3);
+}
+
+// The default problem with one short search (10 gradient evaluations, one
+// start, no baselines): its schedule leans on C4 between the 64 design
+// samples, and the certifier sends it back. Every round says what it
+// changed, and the sample doublings it reports are the ones the last round
+// used.
+TEST(Design, EachTighteningRoundSaysWhatItChangedAndWhy) {
+  DesignProblem p = io::DefaultDesignProblem();
+  p.search.gradient_evaluations = 10;
+  p.search.random_starts = 0;
+  p.search.best_point_restarts = 0;
+  p.constant_baseline = false;
+  p.switched_baseline = false;
+  const DesignResult r = Design(p, nullptr);
+  const FamilyDesign& f = r.variable;
+  ASSERT_TRUE(f.accepted);
+  ASSERT_GE(f.tightening_rounds, 1) << "the short search needed no tightening round";
+  std::vector<int> lines_of_round(f.tightening_rounds + 2, 0);
+  int doublings = 0;
+  for (const std::string& t : f.tightenings) {
+    int round = 0;
+    ASSERT_EQ(std::sscanf(t.c_str(), "round %d: ", &round), 1) << t;
+    ASSERT_GE(round, 2) << t;
+    ASSERT_LE(round, f.tightening_rounds + 1) << t;
+    ++lines_of_round[round];
+    if (t.find("design samples per period") != std::string::npos) ++doublings;
+  }
+  for (int k = 2; k <= f.tightening_rounds + 1; ++k)
+    EXPECT_GT(lines_of_round[k], 0) << "round " << k << " does not say what it tightened";
+  EXPECT_EQ(f.design_samples, p.design_samples << doublings);
+  // A condition's line names it and the witness the certifier found.
+  bool named = false;
+  for (const std::string& t : f.tightenings)
+    named = named || (t.find(" violated (the certifier's worst margin ") != std::string::npos &&
+                      t.find(" at t = ") != std::string::npos);
+  EXPECT_TRUE(named);
 }
 
 TEST(Design, InfeasibleBoundsEndWithTheBindingConstraints) {

@@ -14,6 +14,8 @@ set(whole_design_patterns
     "^Design[.]FixedSeedGivesTheSameResultTwice$"
     "^Design[.]ReducedProblemIsCertifiedAndNoWorseThanConstant$"
     "^Design[.]InfeasibleBoundsEndWithTheBindingConstraints$"
+    "^Design[.]EachTighteningRoundSaysWhatItChangedAndWhy$"
+    "^SearchScreening[.]EveryStartGetsTheScreenAndTheBestPointTheWholeBudget$"
     "^([^/]+/)?Search[.]NeverLosesItsFeasibleStartAndEndsFeasible(/|$)"
     "^DesignCli[.]DesignsCertifiesAndExportsAReducedProblemThatReverifies$"
     "^DesignCli[.]AnInfeasibleProblemNamesTheBindingConstraintsAndWritesNothing$"

@@ -66,6 +66,9 @@ struct FamilyDesign {
   /// When infeasible: what binds (constraints, limits, bounds).
   std::vector<std::string> binding;
   int tightening_rounds = 0;
+  /// What each tightening round changed and why, in order, one line per
+  /// change, each starting "round r: " (the round it applies to).
+  std::vector<std::string> tightenings;
   int design_samples = 0;           ///< of the last round
   ExtraMargins extra_margin{};      ///< of the last round, per condition (its unit)
   ScenarioLimits design_limits;     ///< the search's limits in the last round

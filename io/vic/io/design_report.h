@@ -11,7 +11,8 @@
 //     "designed": FAMILY, "constant": FAMILY, "switched": FAMILY (those searched),
 //       FAMILY = {"label", "family", "decision_variables", "certifiable", "feasible",
 //                 "accepted", "score": SCORE (design_comparison.h), "validation_objective_m",
-//                 "design_objective_m", "tightening_rounds", "design_samples",
+//                 "design_objective_m", "tightening_rounds", "tightenings": [string, ...],
+//                 "design_samples",
 //                 "simulations", "seconds",
 //                 "stages": [ {"stage", "algorithm", "simulations", "cheap_rejections",
 //                              "objective_before_m", "objective_after_m", "seconds",
@@ -70,6 +71,8 @@ struct FamilySummary {
   double validation_objective_m = std::numeric_limits<double>::quiet_NaN();
   double design_objective_m = std::numeric_limits<double>::quiet_NaN();
   int tightening_rounds = 0;
+  /// What each tightening round changed and why (one line per change).
+  std::vector<std::string> tightenings;
   int design_samples = 0;
   long simulations = 0;
   double seconds = 0.0;
