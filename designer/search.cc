@@ -76,24 +76,19 @@ SearchResult RunSearch(const SearchInput& in, const ProgressCallback& progress) 
     starts.push_back(x);
   }
 
-  // Starts: repaired where the cheap constraints fail, then simulated.
+  // Starts: simulated as they are. One outside the cheap constraints is
+  // left to the gradient stage, whose method (CCSAQ by default) moves it
+  // inside as it goes; a separate repair (the nearest point inside, by
+  // SLSQP) gave worse designs on the default problem (docs/design.md).
   state.BeginStage("start", "simulation of the starting points");
-  std::vector<std::vector<double>> repaired;
-  int repairs = 0;
-  for (std::vector<double> x : starts) {
-    std::vector<double> g(in.constraints->size());
-    in.constraints->Evaluate(x.data(), g.data());
-    if (*std::max_element(g.begin(), g.end()) > 0.0) {
-      FeasibilityStage(&state, &x);
-      ++repairs;
-    }
-    state.Evaluate(x.data(), true);
-    repaired.push_back(x);
+  int outside = 0;
+  for (const std::vector<double>& x : starts) {
+    if (state.Evaluate(x.data(), true).g_max > 0.0) ++outside;
   }
-  result.stages.push_back(state.EndStage(std::to_string(starts.size()) + " starts (" +
-                                         std::to_string(repairs) +
-                                         " repaired by LD_SLSQP on the cheap constraints)" +
-                                         (state.best().feasible ? "" : "; none feasible")));
+  const std::vector<std::vector<double>>& repaired = starts;
+  result.stages.push_back(state.EndStage(
+      std::to_string(starts.size()) + " starts (" + std::to_string(outside) +
+      " outside the cheap constraints)" + (state.best().feasible ? "" : "; none feasible")));
   result.start_objective_m = state.best_objective_m();
 
   // Screening: every start gets a short stage and only the best point they

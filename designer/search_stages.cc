@@ -10,13 +10,6 @@
 namespace vic::design {
 namespace {
 
-// The feasibility stage stops once every cheap constraint holds by this
-// normalised margin: a start strictly inside leaves the later stages room.
-constexpr double kFeasibilityTarget = -1e-3;
-// Cheap evaluations the feasibility stage may spend (each with its
-// Jacobian: about a millisecond).
-constexpr int kFeasibilityEvaluations = 400;
-
 // The dual solve of one LD_CCSAQ / LD_MMA step stops after this many
 // evaluations: NLopt's default of 100000 spent 48 s on one step of the
 // switched baseline's search on the default problem (seed 4); with 1000
@@ -84,51 +77,6 @@ double Reference(const SearchState& state) {
 }
 
 }  // namespace
-
-std::string FeasibilityStage(SearchState* state, std::vector<double>* x) {
-  const SearchInput& in = state->in();
-  const int n = in.family->size();
-  const int m = in.constraints->size();
-  std::vector<double> g(m), jac(static_cast<std::size_t>(m) * n);
-  in.constraints->Evaluate(x->data(), g.data());
-  const double t0 = *std::max_element(g.begin(), g.end());
-  NloptProblem p;
-  p.lower = in.family->lower();
-  p.upper = in.family->upper();
-  p.lower.push_back(-1e3);
-  p.upper.push_back(1e6);
-  p.objective = [n](const double* z, double* grad) {
-    if (grad) {
-      std::fill(grad, grad + n, 0.0);
-      grad[n] = 1.0;
-    }
-    return z[n];
-  };
-  p.constraint_count = m;
-  p.constraints = [&](const double* z, double* c, double* J) {
-    in.constraints->Evaluate(z, c, J ? jac.data() : nullptr);
-    state->AddCheapEvaluation();
-    for (int i = 0; i < m; ++i) {
-      c[i] -= z[n];
-      if (!J) continue;
-      double* row = J + static_cast<std::size_t>(i) * (n + 1);
-      std::copy(jac.begin() + static_cast<std::size_t>(i) * n,
-                jac.begin() + static_cast<std::size_t>(i + 1) * n, row);
-      row[n] = -1.0;
-    }
-  };
-  NloptSettings settings;
-  settings.max_evaluations = kFeasibilityEvaluations;
-  settings.stop_value = kFeasibilityTarget;
-  settings.xtol_rel = 1e-10;
-  settings.ftol_rel = 0.0;
-  std::vector<double> z = *x;
-  z.push_back(t0 + 1e-3);
-  const std::string stop = RunNlopt(nlopt::LD_SLSQP, p, settings, &z);
-  z.resize(n);
-  *x = z;
-  return stop;
-}
 
 std::string GradientStage(SearchState* state, const std::vector<double>& x0, int max_evaluations) {
   const SearchInput& in = state->in();

@@ -254,8 +254,8 @@ struct DesignProblem {
   ScenarioLimits limits;
   std::vector<DesignScenario> scenarios;
   /// The search's feasible start; none = derived from the bounds and
-  /// Assumption 3 (designer.cc). Checked: an infeasible start is repaired by
-  /// a feasibility stage, not trusted.
+  /// Assumption 3 (designer.cc). Checked, not trusted: a start outside the
+  /// conditions is moved inside by the gradient stage that starts from it.
   std::optional<StartGains> start;
   SearchOptions search;
   AcceptanceOptions acceptance;

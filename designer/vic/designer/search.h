@@ -4,9 +4,9 @@
 // feasible point so far:
 //
 //  - starts: the given points (the default start, the baselines' optima)
-//    and SearchInput::random_starts seeded points around the first one;
-//    a start that fails the cheap constraints (conditions, Assumption 3) is
-//    first repaired by the feasibility stage (no simulation).
+//    and SearchInput::random_starts seeded points around the first one,
+//    each simulated as it is; one that fails the cheap constraints
+//    (conditions, Assumption 3) is moved inside by its gradient stage.
 //  - from each start: a gradient-based NLopt method (SearchOptions::
 //    gradient_method, LD_CCSAQ by default) with exact gradients: of the objective
 //    through the templated simulator (TrackingObjective::Gradient: the

@@ -11,13 +11,6 @@
 
 namespace vic::design {
 
-/// Minimises the largest normalised cheap-constraint violation from x (no
-/// simulation): NLopt LD_SLSQP on (x, t), min t subject to g_i(x) <= t, with
-/// the constraints' exact Jacobian. Stops once every g_i <= -1e-3 (strictly
-/// inside, so that the next stage has room). x is updated to the end point;
-/// returns why the stage stopped.
-std::string FeasibilityStage(SearchState* state, std::vector<double>* x);
-
 /// The problem's gradient method (SearchOptions::gradient_method: NLopt
 /// LD_CCSAQ by default) on J(x) / J(start) subject to the cheap constraints (exact
 /// Jacobian: Jets through the conditions, d lambda = v^T dS v) and the
