@@ -194,6 +194,41 @@ TEST(ExactCondition, ClassifiesAKnownDipWithItsArcsAndTouchingAngle) {
   EXPECT_TRUE(all.below[0].whole);
 }
 
+// S = 400 I + p(phi) 11^T (11^T the matrix of ones): S - 400 I is singular
+// for every phi (its determinant is identically zero), and its one other
+// eigenvalue is 3 p(phi). With p > 0 everywhere lambda_min touches 400 on
+// the whole circle; with p = 1/2 + cos(phi) it is below 400 exactly where
+// cos(phi) < -1/2, between the irrational zeros +-2 pi/3.
+TEST(ExactCondition, AnEverywhereSingularBlockIsDecidedByItsOtherEigenvalue) {
+  const Matrix3d ones = Matrix3d::Ones();
+  auto condition = [&](double p0) {
+    ImpedanceSchedule s = BaseSchedule(M_PI / 2);
+    s.K.constant = 400.0 * Matrix3d::Identity() + p0 * ones;
+    PadHarmonics(&s, 1);
+    s.K.cos_coeff[0] = ones;
+    return ExactCondition(BuildExactSeries(s, ConditionId::kA1K));
+  };
+  const ExactCondition positive = condition(2.0);
+  ASSERT_EQ(positive.blocks().size(), 1u);
+  const Classification touch = positive.Classify(Rational(400.0), true);
+  EXPECT_EQ(touch.relation, Relation::kTouches);
+  EXPECT_TRUE(touch.touches_everywhere);
+  EXPECT_TRUE(touch.below.empty());
+  EXPECT_EQ(positive.Classify(Rational(399.0), true).relation, Relation::kAbove);
+
+  const ExactCondition sign_changing = condition(0.5);
+  const Classification below = sign_changing.Classify(Rational(400.0), true);
+  EXPECT_EQ(below.relation, Relation::kBelow);
+  EXPECT_FALSE(below.touches_everywhere);
+  ASSERT_EQ(below.below.size(), 1u);
+  EXPECT_NEAR(below.below[0].begin_rad, 2.0 * M_PI / 3.0, 1e-12);
+  EXPECT_NEAR(below.below[0].end_rad, -2.0 * M_PI / 3.0, 1e-12);
+  // The arc's test point is exactly inside it (the end of the first zero's
+  // isolating interval: within rounding of 2 pi/3 once refined).
+  EXPECT_FALSE(sign_changing.PositiveDefiniteAt(Rational(400.0), below.below[0].test));
+  EXPECT_GE(std::abs(AngleOf(below.below[0].test)), 2.0 * M_PI / 3.0 - 1e-12);
+}
+
 // On full random schedules: PositiveDefiniteAt agrees with the reference
 // eigenvalue at random angles, at levels a little below and above it, and
 // Classify agrees with dense sampling: every sampled angle where
