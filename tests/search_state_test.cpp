@@ -312,14 +312,16 @@ TEST(SearchState, OutOfTimeOnlyWithATimeLimitAndAfterIt) {
   const ProgressCallback none;
   fx.problem.search.max_seconds = 0.0;  // no limit
   const SearchState unlimited(fx.in, none);
-  fx.problem.search.max_seconds = 0.05;
+  // Long enough for the first check to come before it on a loaded machine
+  // (or under a sanitizer).
+  fx.problem.search.max_seconds = 0.2;
   const SearchState limited(fx.in, none);
   EXPECT_FALSE(limited.OutOfTime());
-  std::this_thread::sleep_for(std::chrono::milliseconds(80));
+  std::this_thread::sleep_for(std::chrono::milliseconds(250));
   EXPECT_TRUE(limited.OutOfTime());
   fx.problem.search.max_seconds = 0.0;
   EXPECT_FALSE(unlimited.OutOfTime());
-  EXPECT_GE(unlimited.Elapsed(), 0.08);
+  EXPECT_GE(unlimited.Elapsed(), 0.25);
 }
 
 }  // namespace
