@@ -8,9 +8,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "designer_test_support.h"
@@ -244,6 +246,32 @@ TEST(DerivativeFreeStage, NeverLosesTheIncumbentAndKeepsItsBudget) {
   EXPECT_LE(state.best_objective_m(), before_m);
   EXPECT_LE(fx.constraints.MaxViolation(state.best().x.data()), 0.0);
   EXPECT_TRUE(fx.InBox(state.best().x));
+}
+
+// Once the search is out of time (SearchOptions::max_seconds), a stage
+// stops at its next evaluation whatever its budget: NLopt's adapter asks
+// before each evaluation, and the evaluation it was asking for is the only
+// one that still runs.
+TEST(SearchStages, OutOfTimeStopsAStageAfterAtMostOneEvaluation) {
+  Fixture fx;
+  const std::vector<double> start = fx.Start();
+  const long scenarios = static_cast<long>(fx.objective.scenarios().size());
+  fx.problem.search.max_seconds = 1e-6;
+  SearchState state(fx.in, fx.progress);
+  std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  ASSERT_TRUE(state.OutOfTime());
+
+  state.BeginStage("gradient", "test");
+  const std::string gradient_stop = GradientStage(&state, start, 50);
+  const StageReport gradient = state.EndStage(gradient_stop);
+  EXPECT_LE(gradient.cheap_rejections, 1) << gradient_stop;
+  EXPECT_EQ(gradient_stop, "budget or time limit reached");
+
+  state.BeginStage("derivative-free", "test");
+  const std::string free_stop = DerivativeFreeStage(&state, start, 50);
+  const StageReport free = state.EndStage(free_stop);
+  EXPECT_LE(free.simulations, scenarios) << free_stop;
+  EXPECT_EQ(free_stop, "budget or time limit reached");
 }
 
 }  // namespace
