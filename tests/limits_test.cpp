@@ -51,8 +51,8 @@ TEST(Limits, CheckCountMessageSaysWhatHowMuchTheLimitAndWhy) {
   EXPECT_NE(error.find("beyond the limit of 1e+06"), std::string::npos) << error;
   EXPECT_NE(error.find("(gait period / trajectory step"), std::string::npos) << error;
   EXPECT_NE(error.find("src/vic/limits.h"), std::string::npos) << error;
-  // The limit is printed to 6 significant digits: one just above it is
-  // told apart from a round number.
+  // The limit is printed to 6 significant digits, so a limit of six
+  // digits appears whole (not rounded to 1.23e+05).
   ASSERT_FALSE(CheckCount(200000, 123457, "rows", "rows", "x", &error));
   EXPECT_NE(error.find("limit of 123457"), std::string::npos) << error;
   ASSERT_FALSE(CheckCount(kInf, 5, "a job", "steps", "an overflowed estimate", &error));
