@@ -59,7 +59,7 @@ io::FamilySummary FamilyOf(const char* name, const char* label,
   s.feasible = f.feasible;
   s.accepted = f.accepted;
   for (const design::StageReport& r : f.stages) {
-    s.stages.push_back({r.stage, r.algorithm, r.simulations, r.cheap_rejections,
+    s.stages.push_back({r.stage, r.algorithm, r.simulations, r.cheap_evaluations,
                         r.objective_before_m, r.objective_after_m, r.seconds, r.stop_reason});
   }
   s.binding = f.binding;

@@ -64,7 +64,7 @@ void SearchState::BeginStage(const std::string& stage, const std::string& algori
 
 StageReport SearchState::EndStage(const std::string& stop) {
   stage_.simulations = simulations_ - simulations_at_stage_;
-  stage_.cheap_rejections = cheap_evaluations_ - cheap_at_stage_;
+  stage_.cheap_evaluations = cheap_evaluations_ - cheap_at_stage_;
   stage_.objective_after_m = best_objective_m();
   stage_.seconds = std::chrono::duration<double>(Clock::now() - stage_start_).count();
   stage_.stop_reason = stop;

@@ -9,6 +9,11 @@
 namespace vic::io {
 namespace {
 
+// A number, or null where it is not finite (JSON has no NaN or infinity).
+nlohmann::json FiniteOrNull(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
 nlohmann::json RunJson(const ValidationRun& r) {
   return {{"name", r.scenario},
           {"ok", r.ok},
@@ -16,15 +21,13 @@ nlohmann::json RunJson(const ValidationRun& r) {
           {"dt_s", r.dt_s},
           {"duration_s", r.duration_s},
           {"samples", r.samples},
-          {"rms_error_m", r.rms_error_m},
-          {"max_error_m", r.max_error_m},
-          {"rms_force_error_N", r.rms_force_error_N},
-          {"peak_contact_force_N", r.peak_contact_force_N},
-          {"max_torque_Nm", {r.max_torque_Nm[0], r.max_torque_Nm[1], r.max_torque_Nm[2]}}};
-}
-
-nlohmann::json LimitJson(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+          {"rms_error_m", FiniteOrNull(r.rms_error_m)},
+          {"max_error_m", FiniteOrNull(r.max_error_m)},
+          {"rms_force_error_N", FiniteOrNull(r.rms_force_error_N)},
+          {"peak_contact_force_N", FiniteOrNull(r.peak_contact_force_N)},
+          {"max_torque_Nm",
+           {FiniteOrNull(r.max_torque_Nm[0]), FiniteOrNull(r.max_torque_Nm[1]),
+            FiniteOrNull(r.max_torque_Nm[2])}}};
 }
 
 }  // namespace
@@ -89,10 +92,11 @@ nlohmann::json CertificateJson(const ImpedanceSchedule& s, const ExportRecord& r
        "m, at the scenarios' control ticks"},
       {"within_limits", a.within_limits},
       {"limits",
-       {{"peak_contact_force_N", LimitJson(record.limits.peak_contact_force_N)},
+       {{"peak_contact_force_N", FiniteOrNull(record.limits.peak_contact_force_N)},
         {"max_torque_Nm",
-         {LimitJson(record.limits.max_torque_Nm[0]), LimitJson(record.limits.max_torque_Nm[1]),
-          LimitJson(record.limits.max_torque_Nm[2])}}}},
+         {FiniteOrNull(record.limits.max_torque_Nm[0]),
+          FiniteOrNull(record.limits.max_torque_Nm[1]),
+          FiniteOrNull(record.limits.max_torque_Nm[2])}}}},
       {"scenarios", runs}};
   j["design"] = record.design;
   return j;
@@ -105,35 +109,44 @@ CertificateSummary ParseCertificateJson(const std::string& text, const std::stri
   try {
     if (in.Get(j, "format", "") != "vic-certificate")
       throw InputError(file, "format", "not a vic certificate");
-    c.certified = in.Get(j, "certified", "").get<bool>();
-    c.status = in.Get(j, "status", "").get<std::string>();
+    c.certified = in.Bool(j, "certified", "");
+    c.status = in.String(j, "status", "");
     const nlohmann::json& checks = in.Get(j, "checks", "");
-    c.eps = in.Get(checks, "eps", "checks.").get<double>();
-    c.condition_set = in.Get(checks, "condition_set", "checks.").get<std::string>();
+    c.eps = in.Number(checks, "eps", "checks.");
+    c.condition_set = in.String(checks, "condition_set", "checks.");
     for (const nlohmann::json& r : in.Get(j, "conditions", "")) {
-      c.conditions.push_back({in.Get(r, "id", "conditions[].").get<std::string>(),
-                              in.Get(r, "verdict", "conditions[].").get<std::string>(),
-                              in.Get(r, "method", "conditions[].").get<std::string>(),
-                              in.Get(r, "worst_margin", "conditions[].").get<double>(),
-                              in.Get(r, "worst_margin_time_s", "conditions[].").get<double>()});
+      const std::string at = "conditions[].";
+      c.conditions.push_back({in.String(r, "id", at), in.String(r, "verdict", at),
+                              in.String(r, "method", at), in.Number(r, "worst_margin", at),
+                              in.Number(r, "worst_margin_time_s", at)});
     }
     const nlohmann::json& table = in.Get(j, "gain_table", "");
-    c.table_sha256 = in.Get(table, "sha256", "gain_table.").get<std::string>();
-    c.rate_Hz = in.Get(table, "rate_Hz", "gain_table.").get<double>();
-    c.rows = in.Get(table, "rows", "gain_table.").get<int>();
+    c.table_sha256 = in.String(table, "sha256", "gain_table.");
+    c.rate_Hz = in.Number(table, "rate_Hz", "gain_table.");
+    c.rows = static_cast<int>(in.Integer(table, "rows", "gain_table."));
     const nlohmann::json& validation = in.Get(j, "validation", "");
-    const nlohmann::json& objective = in.Get(validation, "objective_m", "validation.");
-    c.validation_objective_m = objective.is_null() ? std::nan("") : objective.get<double>();
+    c.validation_objective_m = in.NumberOrNull(validation, "objective_m", "validation.");
     for (const nlohmann::json& r : in.Get(validation, "scenarios", "validation.")) {
+      const std::string at = "validation.scenarios[].";
       CertificateSummary::Run run;
-      run.name = in.Get(r, "name", "validation.scenarios[].").get<std::string>();
-      run.ok = in.Get(r, "ok", "validation.scenarios[].").get<bool>();
-      run.rms_error_m = in.Get(r, "rms_error_m", "validation.scenarios[].").get<double>();
-      run.max_error_m = in.Get(r, "max_error_m", "validation.scenarios[].").get<double>();
-      run.peak_contact_force_N =
-          in.Get(r, "peak_contact_force_N", "validation.scenarios[].").get<double>();
-      const nlohmann::json& tau = in.Get(r, "max_torque_Nm", "validation.scenarios[].");
-      for (int i = 0; i < 3; ++i) run.max_torque_Nm[i] = tau.at(i).get<double>();
+      run.name = in.String(r, "name", at);
+      run.ok = in.Bool(r, "ok", at);
+      // A diverged run's metrics may not be finite: written as null.
+      run.rms_error_m = in.NumberOrNull(r, "rms_error_m", at);
+      run.max_error_m = in.NumberOrNull(r, "max_error_m", at);
+      run.peak_contact_force_N = in.NumberOrNull(r, "peak_contact_force_N", at);
+      const nlohmann::json& tau = in.Get(r, "max_torque_Nm", at);
+      if (!tau.is_array() || tau.size() != 3)
+        throw InputError(file, at + "max_torque_Nm", "expected 3 numbers (N m)");
+      for (int i = 0; i < 3; ++i) {
+        if (tau[i].is_null()) {
+          run.max_torque_Nm[i] = std::nan("");
+        } else if (tau[i].is_number()) {
+          run.max_torque_Nm[i] = tau[i].get<double>();
+        } else {
+          throw InputError(file, at + "max_torque_Nm", "expected 3 numbers (N m)");
+        }
+      }
       c.validation.push_back(run);
     }
     c.files = in.Get(j, "files", "");

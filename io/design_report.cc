@@ -54,7 +54,7 @@ void PrintFamily(std::ostream& o, const FamilySummary& f) {
     << " decision variables):\n";
   for (const StageSummary& s : f.stages) {
     o << "    " << s.stage << " (" << s.algorithm << "): " << s.simulations << " simulations";
-    if (s.cheap_rejections) o << ", " << s.cheap_rejections << " rejected without one";
+    if (s.cheap_evaluations) o << ", " << s.cheap_evaluations << " cheap-constraint evaluations";
     o << ", " << Millimetres(s.objective_before_m) << " -> " << Millimetres(s.objective_after_m)
       << ", " << FormatNumber(s.seconds, "%.2f") << " s: " << s.stop << "\n";
   }
@@ -199,7 +199,7 @@ nlohmann::json DesignReportJson(const DesignSummary& s) {
       stages.push_back({{"stage", st.stage},
                         {"algorithm", st.algorithm},
                         {"simulations", st.simulations},
-                        {"cheap_rejections", st.cheap_rejections},
+                        {"cheap_evaluations", st.cheap_evaluations},
                         {"objective_before_m", Number(st.objective_before_m)},
                         {"objective_after_m", Number(st.objective_after_m)},
                         {"seconds", st.seconds},

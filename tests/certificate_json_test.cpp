@@ -216,36 +216,38 @@ TEST(CertificateJson, AMissingFieldIsNamedWithItsPath) {
   }
 }
 
-// A field of the wrong type is an InputError naming the file, never a
-// nlohmann exception escaping to the caller.
+// A field of the wrong type is an InputError naming the file, the field
+// and what was expected, never a nlohmann exception escaping to the caller.
 TEST(CertificateJson, AWrongTypeIsAnInputErrorNamingTheFile) {
   const Fixture fx;
-  const std::vector<std::vector<std::string>> paths = {
-      {"certified"}, {"gain_table", "rows"}, {"checks", "eps"}};
-  for (const std::vector<std::string>& path : paths) {
+  struct Case {
+    std::vector<std::string> path;
+    std::string expected;
+  };
+  const std::vector<Case> cases = {
+      {{"certified"}, "certified: expected true or false, found string"},
+      {{"gain_table", "rows"}, "gain_table.rows: expected a whole number, found string"},
+      {{"checks", "eps"}, "checks.eps: expected a number, found string"},
+      {{"status"}, "status: expected a string"}};
+  for (const Case& c : cases) {
     nlohmann::json j = fx.Json();
     nlohmann::json* node = &j;
-    for (const std::string& key : path) node = &(*node)[key];
-    *node = "many";
-    ExpectInputError([&] { ParseCertificateJson(j.dump(), "c.json"); },
-                     {"c.json", "unexpected certificate content"}, path.back());
+    for (const std::string& key : c.path) node = &(*node)[key];
+    *node = c.path.back() == "status" ? nlohmann::json(3) : nlohmann::json("many");
+    ExpectInputError([&] { ParseCertificateJson(j.dump(), "c.json"); }, {"c.json: " + c.expected},
+                     c.path.back());
   }
   nlohmann::json j = fx.Json();
   j["validation"]["scenarios"][0]["max_torque_Nm"] = {1.0, 2.0};  // one torque short
   ExpectInputError([&] { ParseCertificateJson(j.dump(), "c.json"); },
-                   {"c.json", "unexpected certificate content"}, "two torques");
+                   {"c.json: validation.scenarios[].max_torque_Nm: expected 3 numbers (N m)"},
+                   "two torques");
 }
 
-// The header promises that ParseCertificateJson reads back what
-// CertificateJson writes. DISABLED: a run metric that is not finite (NaN or
-// infinity: a diverged run's RMS, say) is written as null (nlohmann's dump
-// of a non-finite double) and the reader's get<double>() refuses null with
-// "c.json: unexpected certificate content: [json.exception.type_error.302]
-// type must be number, but is null", so such a certificate cannot be read
-// back. Whether the simulator can hand a non-finite metric to a validation
-// run was not established here. Enable once writer and reader agree
-// (written as null and read as NaN, as validation.objective_m already is).
-TEST(CertificateJson, DISABLED_AFailedRunWithoutFiniteMetricsReadsBack) {
+// What CertificateJson writes, ParseCertificateJson reads back, a run
+// metric that is not finite (NaN or infinity: a diverged run's RMS, say)
+// included: written as null, read as NaN.
+TEST(CertificateJson, AFailedRunWithoutFiniteMetricsReadsBack) {
   Fixture fx;
   ValidationRun& r = fx.record.verdicts.runs[1];
   r.rms_error_m = std::nan("");
@@ -255,6 +257,7 @@ TEST(CertificateJson, DISABLED_AFailedRunWithoutFiniteMetricsReadsBack) {
   EXPECT_FALSE(c.validation[1].ok);
   EXPECT_FALSE(std::isfinite(c.validation[1].rms_error_m));
   EXPECT_FALSE(std::isfinite(c.validation[1].max_error_m));
+  EXPECT_TRUE(fx.Json()["validation"]["scenarios"][1]["rms_error_m"].is_null());
 }
 
 }  // namespace

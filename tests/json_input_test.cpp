@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "vic/io/input_error.h"
@@ -47,6 +48,39 @@ TEST(JsonInput, GetReturnsAFieldOrNamesItsPath) {
       EXPECT_NE(std::string(e.what()).find("missing field"), std::string::npos) << e.what();
     }
   }
+}
+
+// The typed getters return a field of their type and refuse any other,
+// naming the field, what was expected and what was found; null is a number
+// that is not finite only where NumberOrNull allows it.
+TEST(JsonInput, TypedGettersReturnTheirTypeOrNameTheFieldAndWhatWasFound) {
+  const JsonInput in(
+      R"({"x": 0.25, "n": 3, "b": true, "s": "ok", "z": null, "f": 1.5, "t": "0.25"})", "c.json");
+  const nlohmann::json& r = in.root();
+  EXPECT_EQ(in.Number(r, "x", "run."), 0.25);
+  EXPECT_EQ(in.Number(r, "n", "run."), 3.0);
+  EXPECT_EQ(in.Integer(r, "n", "run."), 3);
+  EXPECT_TRUE(in.Bool(r, "b", "run."));
+  EXPECT_EQ(in.String(r, "s", "run."), "ok");
+  EXPECT_TRUE(std::isnan(in.NumberOrNull(r, "z", "run.")));
+  EXPECT_EQ(in.NumberOrNull(r, "x", "run."), 0.25);
+  auto refused = [&](auto read, const std::string& field, const std::string& message) {
+    try {
+      read();
+      ADD_FAILURE() << field << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), "c.json");
+      EXPECT_EQ(e.field(), field);
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  };
+  refused([&] { in.Number(r, "t", "run."); }, "run.t", "expected a number, found string");
+  refused([&] { in.Number(r, "z", "run."); }, "run.z", "expected a number, found null");
+  refused([&] { in.NumberOrNull(r, "s", "run."); }, "run.s", "expected a number or null");
+  refused([&] { in.Integer(r, "f", "run."); }, "run.f", "expected a whole number, found a number");
+  refused([&] { in.Bool(r, "n", "run."); }, "run.n", "expected true or false, found a number");
+  refused([&] { in.String(r, "b", "run."); }, "run.b", "expected a string, found boolean");
+  refused([&] { in.Number(r, "missing", "run."); }, "run.missing", "missing field");
 }
 
 }  // namespace

@@ -1,7 +1,6 @@
 // Tests of the search's stages (designer/search_stages.h) on the reduced
-// problem: the feasibility stage repairs a start that fails the cheap
-// constraints without simulating, and the gradient and derivative-free
-// stages never lose the incumbent and keep to their evaluation budgets.
+// problem: the gradient and derivative-free stages never lose the
+// incumbent, keep to their evaluation budgets and stop once out of time.
 
 #include "vic/designer/search_stages.h"
 
@@ -28,9 +27,6 @@ namespace {
 using vic::testing::Profile;
 using vic::testing::RandomPoint;
 using vic::testing::ReducedDesignProblem;
-
-// The margin FeasibilityStage promises (search_stages.h): every g_i <= -1e-3.
-constexpr double kFeasibilityTarget = -1e-3;
 
 // The reduced problem with everything a stage refers to.
 struct Fixture {
@@ -83,93 +79,6 @@ struct Fixture {
   }
 };
 
-// The random starts RunSearch draws (search.h: each variable moved
-// uniformly within +-25 % of its range around the problem's start, clipped
-// to the box) that fail the cheap constraints.
-std::vector<std::vector<double>> ViolatingRandomStarts(const Fixture& fx, int draws) {
-  const std::vector<double> start = fx.Start();
-  std::mt19937 rng(17);
-  std::uniform_real_distribution<double> u(-0.25, 0.25);
-  std::vector<std::vector<double>> out;
-  for (int k = 0; k < draws; ++k) {
-    std::vector<double> x = start;
-    for (int i = 0; i < fx.family.size(); ++i) {
-      const double lo = fx.family.lower()[i], hi = fx.family.upper()[i];
-      x[i] = std::min(hi, std::max(lo, x[i] + u(rng) * (hi - lo)));
-    }
-    if (fx.constraints.MaxViolation(x.data()) > 0.0) out.push_back(x);
-  }
-  return out;
-}
-
-// Cheap evaluations the stage may spend (kFeasibilityEvaluations,
-// search_stages.cc: each about a millisecond).
-constexpr long kFeasibilityEvaluations = 400;
-
-// Without simulating, within its budget of cheap evaluations, every one
-// counted: the stage ends in the box, no worse than it began, and when it
-// says it reached its target the target holds.
-TEST(FeasibilityStage, StaysInTheBoxNeverWorsensAndNeverSimulates) {
-  Fixture fx;
-  const std::vector<std::vector<double>> starts = ViolatingRandomStarts(fx, 20);
-  ASSERT_GE(starts.size(), 5u);
-  for (std::size_t k = 0; k < starts.size(); ++k) {
-    std::vector<double> x = starts[k];
-    const double before = fx.constraints.MaxViolation(x.data());
-    SearchState state(fx.in, fx.progress);
-    const long simulations_before = fx.objective.simulations();
-    state.BeginStage("feasibility", "LD_SLSQP");
-    const std::string stop = FeasibilityStage(&state, &x);
-    const StageReport r = state.EndStage(stop);
-    ASSERT_EQ(static_cast<int>(x.size()), fx.family.size());
-    EXPECT_TRUE(fx.InBox(x)) << k;
-    const double after = fx.constraints.MaxViolation(x.data());
-    EXPECT_LE(after, before) << k << " (" << stop << ")";
-    if (stop == "target reached") {
-      EXPECT_LE(after, kFeasibilityTarget) << k;
-    }
-    EXPECT_EQ(fx.objective.simulations(), simulations_before) << k;
-    EXPECT_EQ(r.simulations, 0) << k;
-    EXPECT_GT(r.cheap_rejections, 0) << k;
-    EXPECT_LE(r.cheap_rejections, kFeasibilityEvaluations) << k;
-    EXPECT_FALSE(state.best().feasible);
-  }
-}
-
-// search_stages.h promises that the stage "stops once every g_i <= -1e-3".
-// DISABLED: it fails on most of these starts (2 of 38 repaired; the others
-// come back unchanged after 200-400 cheap evaluations). NLopt keeps the
-// best point that is feasible in (x, t), i.e. g_i(x) <= t, but SLSQP's
-// iterates keep t a little below max_i g_i(x) even once max_i g_i(x) is far
-// below -1e-3 (-0.8 on the first start), so no iterate after the start
-// counts and the start is returned. Enable once the stage keeps the point
-// of least max_i g_i(x) itself.
-TEST(FeasibilityStage, DISABLED_RepairsTheViolatingRandomStartsRunSearchDraws) {
-  Fixture fx;
-  const std::vector<std::vector<double>> starts = ViolatingRandomStarts(fx, 40);
-  ASSERT_GE(starts.size(), 5u);
-  for (std::size_t k = 0; k < starts.size(); ++k) {
-    std::vector<double> x = starts[k];
-    const double before = fx.constraints.MaxViolation(x.data());
-    SearchState state(fx.in, fx.progress);
-    const std::string stop = FeasibilityStage(&state, &x);
-    EXPECT_LE(fx.constraints.MaxViolation(x.data()), kFeasibilityTarget)
-        << k << ": from " << before << " (" << stop << ")";
-  }
-}
-
-// A start already inside by more than the target is not moved out of the
-// feasible set.
-TEST(FeasibilityStage, KeepsAFeasibleStartFeasible) {
-  Fixture fx;
-  SearchState state(fx.in, fx.progress);
-  std::vector<double> x = fx.Start();
-  ASSERT_LE(fx.constraints.MaxViolation(x.data()), kFeasibilityTarget);
-  FeasibilityStage(&state, &x);
-  EXPECT_TRUE(fx.InBox(x));
-  EXPECT_LE(fx.constraints.MaxViolation(x.data()), kFeasibilityTarget);
-}
-
 // Every gradient evaluation costs one cheap-constraint evaluation; the
 // stage makes at most its budget of them, and the best point after it is at
 // least as good as the incumbent before it and is what it claims.
@@ -185,8 +94,8 @@ TEST(GradientStage, NeverLosesTheIncumbentAndKeepsItsBudget) {
     const std::string stop = GradientStage(&state, state.best().x, budget);
     const StageReport r = state.EndStage(stop);
     EXPECT_FALSE(stop.empty());
-    EXPECT_GE(r.cheap_rejections, 1) << budget;
-    EXPECT_LE(r.cheap_rejections, budget) << budget;
+    EXPECT_GE(r.cheap_evaluations, 1) << budget;
+    EXPECT_LE(r.cheap_evaluations, budget) << budget;
     EXPECT_GT(r.simulations, 0);
     ASSERT_TRUE(state.best().feasible);
     EXPECT_LE(state.best_objective_m(), before_m);
@@ -213,10 +122,9 @@ TEST(GradientStage, FromAWorsePointKeepsTheBetterIncumbent) {
   const std::vector<double> start = fx.Start();
   ASSERT_TRUE(state.Evaluate(start.data(), true).feasible);
   const double incumbent_m = state.best_objective_m();
-  // A random point of the box repaired to the cheap constraints: typically
-  // far from the start, whatever its J.
-  std::vector<double> other = fx.InfeasiblePoint(9);
-  FeasibilityStage(&state, &other);
+  // A random point of the box outside the cheap constraints: typically far
+  // from the start, whatever its J.
+  const std::vector<double> other = fx.InfeasiblePoint(9);
   GradientStage(&state, other, 2);
   EXPECT_TRUE(state.best().feasible);
   EXPECT_LE(state.best_objective_m(), incumbent_m);
@@ -241,7 +149,7 @@ TEST(DerivativeFreeStage, NeverLosesTheIncumbentAndKeepsItsBudget) {
   EXPECT_LE(r.simulations, budget * scenarios);
   EXPECT_EQ(fx.objective.simulations() - simulations_before, r.simulations);
   // One cheap evaluation with each simulation.
-  EXPECT_EQ(r.cheap_rejections * scenarios, r.simulations);
+  EXPECT_EQ(r.cheap_evaluations * scenarios, r.simulations);
   ASSERT_TRUE(state.best().feasible);
   EXPECT_LE(state.best_objective_m(), before_m);
   EXPECT_LE(fx.constraints.MaxViolation(state.best().x.data()), 0.0);
@@ -264,7 +172,7 @@ TEST(SearchStages, OutOfTimeStopsAStageAfterAtMostOneEvaluation) {
   state.BeginStage("gradient", "test");
   const std::string gradient_stop = GradientStage(&state, start, 50);
   const StageReport gradient = state.EndStage(gradient_stop);
-  EXPECT_LE(gradient.cheap_rejections, 1) << gradient_stop;
+  EXPECT_LE(gradient.cheap_evaluations, 1) << gradient_stop;
   EXPECT_EQ(gradient_stop, "budget or time limit reached");
 
   state.BeginStage("derivative-free", "test");

@@ -252,7 +252,7 @@ TEST(SearchState, StageReportsCountWhatHappenedWithinTheStage) {
   EXPECT_EQ(first.algorithm, "nothing");
   EXPECT_EQ(first.stop_reason, "done");
   EXPECT_EQ(first.simulations, 3);
-  EXPECT_EQ(first.cheap_rejections, 2);
+  EXPECT_EQ(first.cheap_evaluations, 2);
   EXPECT_EQ(first.objective_before_m, kInf);
   EXPECT_EQ(first.objective_after_m, std::sqrt(4e-6));
   EXPECT_GE(first.seconds, 0.02);
@@ -265,7 +265,7 @@ TEST(SearchState, StageReportsCountWhatHappenedWithinTheStage) {
   state.Consider(worse);
   const StageReport second = state.EndStage("budget");
   EXPECT_EQ(second.simulations, 0);
-  EXPECT_EQ(second.cheap_rejections, 0);
+  EXPECT_EQ(second.cheap_evaluations, 0);
   EXPECT_EQ(second.objective_before_m, std::sqrt(4e-6));
   EXPECT_EQ(second.objective_after_m, std::sqrt(4e-6));
   // The two stages did not overlap.

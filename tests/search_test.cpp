@@ -110,15 +110,15 @@ TEST(SearchScreening, EveryStartGetsTheScreenAndTheBestPointTheWholeBudget) {
     const StageReport& s = r.stages[k];
     EXPECT_EQ(s.stage, "gradient from start " + std::to_string(k) + " (screen)");
     // One cheap-constraint evaluation per gradient evaluation.
-    EXPECT_GE(s.cheap_rejections, 1);
-    EXPECT_LE(s.cheap_rejections, in.screening_evaluations) << s.stage;
+    EXPECT_GE(s.cheap_evaluations, 1);
+    EXPECT_LE(s.cheap_evaluations, in.screening_evaluations) << s.stage;
     best_screened = std::min(best_screened, s.objective_after_m);
   }
   const StageReport& go_on = r.stages[4];
   EXPECT_EQ(go_on.stage, "gradient from the best screened point");
   EXPECT_EQ(go_on.objective_before_m, best_screened);
-  EXPECT_GT(go_on.cheap_rejections, in.screening_evaluations);
-  EXPECT_LE(go_on.cheap_rejections, in.gradient_evaluations);
+  EXPECT_GT(go_on.cheap_evaluations, in.screening_evaluations);
+  EXPECT_LE(go_on.cheap_evaluations, in.gradient_evaluations);
   EXPECT_LE(r.evaluation.objective_m(), best_screened);
 
   // One start: the whole budget at once, no screen.
@@ -126,7 +126,7 @@ TEST(SearchScreening, EveryStartGetsTheScreenAndTheBestPointTheWholeBudget) {
   const SearchResult one = RunSearch(in, [](const SearchProgress&) {});
   ASSERT_EQ(one.stages.size(), 2u);
   EXPECT_EQ(one.stages[1].stage, "gradient from start 1");
-  EXPECT_GT(one.stages[1].cheap_rejections, in.screening_evaluations);
+  EXPECT_GT(one.stages[1].cheap_evaluations, in.screening_evaluations);
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, Search,

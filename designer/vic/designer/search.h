@@ -59,7 +59,7 @@ using ProgressCallback = std::function<void(const SearchProgress&)>;
 struct StageReport {
   std::string stage, algorithm;
   long simulations = 0;  ///< scenario runs (a Jet pass over kJacobianLanes variables counts one)
-  long cheap_rejections = 0;  ///< cheap-constraint evaluations (no simulation)
+  long cheap_evaluations = 0;  ///< evaluations of the cheap constraints, with a simulation or not
   double objective_before_m = 0.0, objective_after_m = 0.0;  ///< sqrt(J), inf = none feasible
   double seconds = 0.0;
   std::string stop_reason;

@@ -14,7 +14,7 @@
 //                 "design_objective_m", "tightening_rounds", "tightenings": [string, ...],
 //                 "design_samples",
 //                 "simulations", "seconds",
-//                 "stages": [ {"stage", "algorithm", "simulations", "cheap_rejections",
+//                 "stages": [ {"stage", "algorithm", "simulations", "cheap_evaluations",
 //                              "objective_before_m", "objective_after_m", "seconds",
 //                              "stop"}, ... ]},
 //     "ratio_designed_to_constant", "ratio_designed_to_switched",
@@ -39,7 +39,8 @@ namespace vic::io {
 struct StageSummary {
   std::string stage, algorithm;
   long simulations = 0;
-  long cheap_rejections = 0;  ///< candidates rejected without a simulation
+  long cheap_evaluations =
+      0;  ///< evaluations of the cheap constraints (with or without a simulation)
   double objective_before_m = std::numeric_limits<double>::quiet_NaN();
   double objective_after_m = std::numeric_limits<double>::quiet_NaN();
   double seconds = 0.0;

@@ -25,6 +25,15 @@ class JsonInput {
   /// key, "missing field") if node is not an object or lacks `key`.
   const nlohmann::json& Get(const nlohmann::json& node, const char* key,
                             const std::string& path) const;
+  /// Get() of a number, a number or null (read as NaN: the writers write a
+  /// value that is not finite as null), a whole number, a boolean, a
+  /// string. Throws InputError(file, path + key, "expected ...") naming
+  /// what was found if the field has another type.
+  double Number(const nlohmann::json& node, const char* key, const std::string& path) const;
+  double NumberOrNull(const nlohmann::json& node, const char* key, const std::string& path) const;
+  long Integer(const nlohmann::json& node, const char* key, const std::string& path) const;
+  bool Bool(const nlohmann::json& node, const char* key, const std::string& path) const;
+  std::string String(const nlohmann::json& node, const char* key, const std::string& path) const;
 
  private:
   nlohmann::json root_;
