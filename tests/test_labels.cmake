@@ -10,29 +10,32 @@
 # problem). Seconds each in the release build; 1.5 to 13 minutes each under
 # AddressSanitizer, so scripts/sanitize.sh leaves them out (its header says
 # what of their code still runs instrumented).
+# Each entry is "EXECUTABLE:PATTERN"; an executable that is not built (a
+# partial build, `cmake --build build --target x_test`) has no test list and
+# its patterns are skipped, so that ctest still runs what was built.
 set(whole_design_patterns
-    "^Design[.]FixedSeedGivesTheSameResultTwice$"
-    "^Design[.]ReducedProblemIsCertifiedAndNoWorseThanConstant$"
-    "^Design[.]InfeasibleBoundsEndWithTheBindingConstraints$"
-    "^Design[.]EachTighteningRoundSaysWhatItChangedAndWhy$"
-    "^SearchScreening[.]EveryStartGetsTheScreenAndTheBestPointTheWholeBudget$"
-    "^([^/]+/)?Search[.]NeverLosesItsFeasibleStartAndEndsFeasible(/|$)"
-    "^DesignCli[.]DesignsCertifiesAndExportsAReducedProblemThatReverifies$"
-    "^DesignCli[.]AnInfeasibleProblemNamesTheBindingConstraintsAndWritesNothing$"
-    "^DesignCli[.]ParetoSweepWritesEveryFamilyAtAscendingLimitsAndItsFigure$")
+    "designer_test:^Design[.]FixedSeedGivesTheSameResultTwice$"
+    "designer_test:^Design[.]ReducedProblemIsCertifiedAndNoWorseThanConstant$"
+    "designer_test:^Design[.]InfeasibleBoundsEndWithTheBindingConstraints$"
+    "designer_test:^Design[.]EachTighteningRoundSaysWhatItChangedAndWhy$"
+    "search_test:^SearchScreening[.]EveryStartGetsTheScreenAndTheBestPointTheWholeBudget$"
+    "search_test:^([^/]+/)?Search[.]NeverLosesItsFeasibleStartAndEndsFeasible(/|$)"
+    "design_export_test:^DesignCli[.]DesignsCertifiesAndExportsAReducedProblemThatReverifies$"
+    "design_export_test:^DesignCli[.]AnInfeasibleProblemNamesTheBindingConstraintsAndWritesNothing$"
+    "design_export_test:^DesignCli[.]ParetoSweepWritesEveryFamilyAtAscendingLimitsAndItsFigure$")
 
-set(vic_all_tests)
-get_cmake_property(vic_variables VARIABLES)
-foreach(v IN LISTS vic_variables)
-  if(v MATCHES "_TESTS$")
-    list(APPEND vic_all_tests ${${v}})
+foreach(entry IN LISTS whole_design_patterns)
+  string(FIND "${entry}" ":" colon)
+  string(SUBSTRING "${entry}" 0 ${colon} executable)
+  math(EXPR after "${colon} + 1")
+  string(SUBSTRING "${entry}" ${after} -1 pattern)
+  if(NOT DEFINED ${executable}_TESTS)
+    continue()
   endif()
-endforeach()
-foreach(pattern IN LISTS whole_design_patterns)
-  set(matched ${vic_all_tests})
+  set(matched ${${executable}_TESTS})
   list(FILTER matched INCLUDE REGEX "${pattern}")
   if(NOT matched)
-    message(SEND_ERROR "tests/test_labels.cmake: no test matches ${pattern}")
+    message(SEND_ERROR "tests/test_labels.cmake: no test of ${executable} matches ${pattern}")
   else()
     set_tests_properties(${matched} PROPERTIES LABELS whole_design)
   endif()
