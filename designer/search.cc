@@ -85,7 +85,6 @@ SearchResult RunSearch(const SearchInput& in, const ProgressCallback& progress) 
   for (const std::vector<double>& x : starts) {
     if (state.Evaluate(x.data(), true).g_max > 0.0) ++outside;
   }
-  const std::vector<std::vector<double>>& repaired = starts;
   result.stages.push_back(state.EndStage(
       std::to_string(starts.size()) + " starts (" + std::to_string(outside) +
       " outside the cheap constraints)" + (state.best().feasible ? "" : "; none feasible")));
@@ -93,15 +92,15 @@ SearchResult RunSearch(const SearchInput& in, const ProgressCallback& progress) 
 
   // Screening: every start gets a short stage and only the best point they
   // reach the whole budget.
-  const bool screening = repaired.size() > 1 && in.screening_evaluations > 0 &&
+  const bool screening = starts.size() > 1 && in.screening_evaluations > 0 &&
                          in.screening_evaluations < in.gradient_evaluations;
-  for (std::size_t k = 0; k < repaired.size(); ++k) {
+  for (std::size_t k = 0; k < starts.size(); ++k) {
     if (state.OutOfTime() || in.gradient_evaluations <= 0) break;
     state.BeginStage(
         "gradient from start " + std::to_string(k + 1) + (screening ? " (screen)" : ""),
         GradientAlgorithm(in));
     const std::string stop = GradientStage(
-        &state, repaired[k], screening ? in.screening_evaluations : in.gradient_evaluations);
+        &state, starts[k], screening ? in.screening_evaluations : in.gradient_evaluations);
     result.stages.push_back(state.EndStage(stop));
   }
   if (screening && !state.OutOfTime()) {

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "designer_test_support.h"
+#include "search_test_support.h"
 #include "vic/designer/design_constraints.h"
 #include "vic/designer/objective.h"
 #include "vic/designer/schedule_family.h"
@@ -24,40 +25,11 @@
 namespace vic::design {
 namespace {
 
-using vic::testing::Profile;
 using vic::testing::RandomPoint;
-using vic::testing::ReducedDesignProblem;
 
-// The reduced problem with everything a stage refers to.
-struct Fixture {
-  DesignProblem problem = ReducedDesignProblem();
-  TrajectoryProfile profile = Profile(problem);
-  ThreadPool pool{2};
-  ScheduleFamily family{problem.family, problem.bounds, problem.omega_rad_per_s()};
-  DesignConstraints constraints{problem, family, profile, problem.design_samples, ExtraMargins{}};
-  TrackingObjective objective{problem, problem.search.design_dt_s, &pool};
-  SearchInput in;
-  ProgressCallback progress;
-
-  Fixture() {
-    in.problem = &problem;
-    in.family = &family;
-    in.constraints = &constraints;
-    in.objective = &objective;
-    in.label = "stages test";
-  }
-
-  // The reduced problem's start (kReducedProblem), feasible (search_test.cpp).
-  std::vector<double> Start() const {
-    const StartGains& g = *problem.start;
-    std::vector<double> x;
-    EXPECT_TRUE(family.Encode(
-        ConstantSchedule(g.H_kg * Matrix3d::Identity(), g.D_N_s_per_m * Matrix3d::Identity(),
-                         g.K_N_per_m * Matrix3d::Identity(), g.alpha_per_s,
-                         problem.omega_rad_per_s()),
-        &x, nullptr));
-    return x;
-  }
+// The reduced problem with everything a search refers to (search_test_support.h).
+struct Fixture : vic::testing::ReducedSearch {
+  Fixture() : ReducedSearch("stages test") {}
 
   // The first of a seeded sequence of points of the box that fails the
   // cheap constraints.

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "designer_test_support.h"
+#include "search_test_support.h"
 #include "vic/designer/design_constraints.h"
 #include "vic/designer/objective.h"
 #include "vic/designer/schedule_family.h"
@@ -25,9 +26,7 @@
 namespace vic::design {
 namespace {
 
-using vic::testing::Profile;
 using vic::testing::RandomPoint;
-using vic::testing::ReducedDesignProblem;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -48,35 +47,9 @@ SearchPoint Point(double g_max, bool simulated, bool ok = true, double objective
   return p;
 }
 
-// The reduced problem with everything a SearchState refers to.
-struct Fixture {
-  DesignProblem problem = ReducedDesignProblem();
-  TrajectoryProfile profile = Profile(problem);
-  ThreadPool pool{2};
-  ScheduleFamily family{problem.family, problem.bounds, problem.omega_rad_per_s()};
-  DesignConstraints constraints{problem, family, profile, problem.design_samples, ExtraMargins{}};
-  TrackingObjective objective{problem, problem.search.design_dt_s, &pool};
-  SearchInput in;
-
-  Fixture() {
-    in.problem = &problem;
-    in.family = &family;
-    in.constraints = &constraints;
-    in.objective = &objective;
-    in.label = "state test";
-  }
-
-  // The reduced problem's start (kReducedProblem), a feasible point.
-  std::vector<double> Start() const {
-    const StartGains& g = *problem.start;
-    std::vector<double> x;
-    EXPECT_TRUE(family.Encode(
-        ConstantSchedule(g.H_kg * Matrix3d::Identity(), g.D_N_s_per_m * Matrix3d::Identity(),
-                         g.K_N_per_m * Matrix3d::Identity(), g.alpha_per_s,
-                         problem.omega_rad_per_s()),
-        &x, nullptr));
-    return x;
-  }
+// The reduced problem with everything a search refers to (search_test_support.h).
+struct Fixture : vic::testing::ReducedSearch {
+  Fixture() : ReducedSearch("state test") {}
 };
 
 TEST(SearchState, StartsWithNothingFeasible) {

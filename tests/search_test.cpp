@@ -2,7 +2,6 @@
 
 #include "vic/designer/search.h"
 
-#include <ceres/jet.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,7 +10,7 @@
 #include <vector>
 
 #include "designer_test_support.h"
-#include "vic/designer/autodiff.h"
+#include "search_test_support.h"
 #include "vic/designer/design_constraints.h"
 #include "vic/designer/objective.h"
 #include "vic/designer/schedule_family.h"
@@ -20,33 +19,18 @@
 namespace vic::design {
 namespace {
 
-using vic::testing::Profile;
-using vic::testing::ReducedDesignProblem;
-using Jet = ceres::Jet<double, kJacobianLanes>;
-
 // Every gradient method of SearchOptions: the same properties.
 class Search : public ::testing::TestWithParam<GradientMethod> {};
 
 TEST_P(Search, NeverLosesItsFeasibleStartAndEndsFeasible) {
-  DesignProblem p = ReducedDesignProblem();
-  p.search.gradient_method = GetParam();
-  const TrajectoryProfile profile = Profile(p);
-  ThreadPool pool(2);
-  const ScheduleFamily f(p.family, p.bounds, p.omega_rad_per_s());
-  const DesignConstraints c(p, f, profile, p.design_samples, ExtraMargins{});
-  const TrackingObjective obj(p, p.search.design_dt_s, &pool);
-  std::vector<double> start;
-  ASSERT_TRUE(f.Encode(ConstantSchedule(0.2 * Matrix3d::Identity(), 24 * Matrix3d::Identity(),
-                                        8000 * Matrix3d::Identity(), 5, p.omega_rad_per_s()),
-                       &start, nullptr));
-  SearchInput in;
-  in.problem = &p;
-  in.family = &f;
-  in.constraints = &c;
-  in.objective = &obj;
-  in.starts = {start};
+  vic::testing::ReducedSearch fx("test");
+  fx.problem.search.gradient_method = GetParam();
+  const ScheduleFamily& f = fx.family;
+  const DesignConstraints& c = fx.constraints;
+  const TrackingObjective& obj = fx.objective;
+  SearchInput& in = fx.in;
+  in.starts = {fx.Start()};
   in.best_point_restarts = 2;
-  in.label = "test";
   int reports = 0;
   const SearchResult r = RunSearch(in, [&](const SearchProgress&) { ++reports; });
   ASSERT_TRUE(r.feasible);
@@ -81,26 +65,12 @@ TEST_P(Search, NeverLosesItsFeasibleStartAndEndsFeasible) {
 // spends at most k gradient evaluations, the best point they reach then gets
 // the whole budget, and nothing screens a single start.
 TEST(SearchScreening, EveryStartGetsTheScreenAndTheBestPointTheWholeBudget) {
-  DesignProblem p = ReducedDesignProblem();
-  const TrajectoryProfile profile = Profile(p);
-  ThreadPool pool(2);
-  const ScheduleFamily f(p.family, p.bounds, p.omega_rad_per_s());
-  const DesignConstraints c(p, f, profile, p.design_samples, ExtraMargins{});
-  const TrackingObjective obj(p, p.search.design_dt_s, &pool);
-  std::vector<double> start;
-  ASSERT_TRUE(f.Encode(ConstantSchedule(0.2 * Matrix3d::Identity(), 24 * Matrix3d::Identity(),
-                                        8000 * Matrix3d::Identity(), 5, p.omega_rad_per_s()),
-                       &start, nullptr));
-  SearchInput in;
-  in.problem = &p;
-  in.family = &f;
-  in.constraints = &c;
-  in.objective = &obj;
-  in.starts = {start};
+  vic::testing::ReducedSearch fx("test");
+  SearchInput& in = fx.in;
+  in.starts = {fx.Start()};
   in.random_starts = 2;
   in.gradient_evaluations = 12;
   in.screening_evaluations = 4;
-  in.label = "test";
   const SearchResult r = RunSearch(in, [](const SearchProgress&) {});
   ASSERT_TRUE(r.feasible);
   // start, three screens, the continuation.
