@@ -30,6 +30,7 @@ find_package(OpenSSL REQUIRED)
 find_package(Threads REQUIRED)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 find_package(FlintArb REQUIRED)  # exact certification (FLINT, Arb): cmake/FindFlintArb.cmake
+find_package(Sleef REQUIRED)     # vector sin and cos for the leg dynamics: cmake/FindSleef.cmake
 
 # libFuzzer targets of every loader (fuzz/, scripts/fuzz.sh): clang only;
 # everything is then built with the fuzzer's coverage instrumentation and

@@ -18,6 +18,7 @@ packages=(
   jq                   # generated tables in the docs (scripts/docs-figures.sh)
   libflint-dev         # exact rational polynomials (exact certifier)
   libflint-arb-dev     # ball arithmetic (exact certifier: root refinement)
+  libsleef-dev         # vector sin and cos of the leg dynamics (src/vic/sincos.h)
   clang                # libFuzzer targets (scripts/fuzz.sh)
   libclang-rt-14-dev   # libFuzzer and the sanitizer runtimes for clang
   clang-format         # formatting check of CI (scripts/check-format.sh; Debian 12: version 14)

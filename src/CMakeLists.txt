@@ -18,4 +18,4 @@ target_include_directories(vic_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # C++17 (inline variables, nested namespaces, if constexpr):
 # public, so every target that includes the library's headers gets it.
 target_compile_features(vic_core PUBLIC cxx_std_17)
-target_link_libraries(vic_core PUBLIC Eigen3::Eigen Flint::flint_arb PRIVATE vic_warnings Ceres::ceres)
+target_link_libraries(vic_core PUBLIC Eigen3::Eigen Flint::flint_arb Sleef::sleef PRIVATE vic_warnings Ceres::ceres)

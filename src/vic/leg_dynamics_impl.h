@@ -5,11 +5,36 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <type_traits>
 
 #include "vic/leg_dynamics.h"
+#include "vic/sincos.h"
 
 namespace vic {
 namespace internal {
+
+/// sin and cos of the three joint angles in one SinCos3() call; on a Jet
+/// the derivative lanes follow as in ceres::sin and ceres::cos (cos a v and
+/// -sin a v).
+template <typename T>
+void SinCosOf(const Vec3<T>& theta, T s[3], T c[3]) {
+  const double a[3] = {ScalarValue(theta[0]), ScalarValue(theta[1]), ScalarValue(theta[2])};
+  double sv[3], cv[3];
+  SinCos3(a, sv, cv);
+  for (int i = 0; i < 3; ++i) {
+    if constexpr (std::is_same_v<T, double>) {
+      s[i] = sv[i];
+      c[i] = cv[i];
+    } else {
+      s[i] = theta[i];
+      s[i].a = sv[i];
+      s[i].v = cv[i] * theta[i].v;
+      c[i] = theta[i];
+      c[i].a = cv[i];
+      c[i].v = -sv[i] * theta[i].v;
+    }
+  }
+}
 
 /// The leg's frames at one configuration theta, all in frame H.
 template <typename T>
@@ -192,9 +217,9 @@ void EvaluateDynamics(const LegModel& leg, const Vec3<T>& theta, const Vec3<T>& 
   using std::sin;
   const double l1 = leg.length_m[0], l2 = leg.length_m[1], l3 = leg.length_m[2];
   const double m1 = leg.link[0].mass_kg, m2 = leg.link[1].mass_kg, m3 = leg.link[2].mass_kg;
-  const T s1 = sin(theta[0]), c1 = cos(theta[0]);
-  const T s2 = sin(theta[1]), c2 = cos(theta[1]);
-  const T s3 = sin(theta[2]), c3 = cos(theta[2]);
+  T sn[3], cs[3];
+  internal::SinCosOf(theta, sn, cs);
+  const T &s1 = sn[0], &c1 = cs[0], &s2 = sn[1], &c2 = cs[1], &s3 = sn[2], &c3 = cs[2];
   const T s23 = s2 * c3 + c2 * s3, c23 = c2 * c3 - s2 * s3;
   const T zero(0.0);
   // Ry(a) v, for the thigh (a = theta2) and calf (a = theta2 + theta3) frames.
