@@ -160,9 +160,9 @@ scenarios:
 search:
   seed: 1
   gradient_method: ccsaq    # NLopt LD_CCSAQ (or slsqp, mma: docs/design.md compares them)
-  gradient_evaluations: 30  # from each start, exact gradients
-  screening_evaluations: 0  # N > 0: each start gets N first, then the best point reached the 30
-  best_point_restarts: 1    # then from the best point once more, with a fresh local model
+  gradient_evaluations: 25  # per gradient stage, exact gradients
+  screening_evaluations: 5  # each start gets 5 first, then the best point reached 25
+  best_point_restarts: 2    # then from the best point twice more, each with a fresh local model
   random_starts: 2          # seeded starts besides the default and the baselines
   local_evaluations: 0      # NLopt LN_COBYLA polish afterwards (0 = none)
   design_dt_s: 1.0e-3       # the search's step (validation uses each scenario's dt_s)

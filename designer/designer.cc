@@ -43,7 +43,7 @@ FamilyDesign DesignFamily(const DesignProblem& problem, const ScheduleFamilyOpti
                           const std::vector<ImpedanceSchedule>& start_schedules,
                           const TrajectoryProfile& profile, ThreadPool* pool,
                           const TrackingObjective& validation, const ProgressCallback& progress,
-                          const std::string& label) {
+                          const std::string& label, const std::vector<double>& warm) {
   const Clock::time_point t0 = Clock::now();
   FamilyDesign d;
   d.label = label;
@@ -64,6 +64,7 @@ FamilyDesign DesignFamily(const DesignProblem& problem, const ScheduleFamilyOpti
       throw std::invalid_argument("start: " + why);
     }
   }
+  if (!warm.empty() && static_cast<int>(warm.size()) == family.size()) starts.push_back(warm);
   int samples = problem.design_samples;
   ExtraMargins extra{};
   for (int round = 0;; ++round) {
@@ -273,7 +274,8 @@ StartGains DefaultStart(const DesignProblem& problem, const TrajectoryProfile& p
   return s;
 }
 
-DesignResult Design(const DesignProblem& problem, const ProgressCallback& progress) {
+DesignResult Design(const DesignProblem& problem, const ProgressCallback& progress,
+                    const WarmStarts& warm) {
   const Clock::time_point t0 = Clock::now();
   std::string why;
   if (!problem.IsValid(&why)) throw std::invalid_argument(why);
@@ -301,8 +303,8 @@ DesignResult Design(const DesignProblem& problem, const ProgressCallback& progre
   if (problem.constant_baseline && problem.family.harmonics > 0) {
     ScheduleFamilyOptions constant = problem.family;
     constant.harmonics = 0;
-    r.constant =
-        DesignFamily(problem, constant, starts, r.profile, &pool, validation, progress, "constant");
+    r.constant = DesignFamily(problem, constant, starts, r.profile, &pool, validation, progress,
+                              "constant", warm.constant);
     if (r.constant->feasible) starts.push_back(r.constant->assessment.schedule);
   }
   if (problem.switched_baseline) {
@@ -312,11 +314,11 @@ DesignResult Design(const DesignProblem& problem, const ProgressCallback& progre
     // From the constant optimum (both phases) first, then the start.
     std::vector<ImpedanceSchedule> switched_starts(starts.rbegin(), starts.rend());
     r.switched = DesignFamily(problem, switched, switched_starts, r.profile, &pool, validation,
-                              progress, "switched");
+                              progress, "switched", warm.switched);
   }
   // The designed family starts from the constant optimum and from the
-  // switched optimum smoothed into the family (repaired into the
-  // conditions by the search's feasibility stage).
+  // switched optimum smoothed into the family (which its gradient stage
+  // moves inside the conditions).
   std::vector<ImpedanceSchedule> variable_starts(starts.rbegin(), starts.rend());
   if (r.switched && r.switched->feasible && problem.family.harmonics > 0) {
     variable_starts.push_back(
@@ -324,8 +326,9 @@ DesignResult Design(const DesignProblem& problem, const ProgressCallback& progre
                        problem.family.harmonics, problem.gait.swing_s, problem.gait.period_s,
                        problem.bounds.max_relative_harmonic));
   }
-  r.variable = DesignFamily(problem, problem.family, variable_starts, r.profile, &pool, validation,
-                            progress, problem.family.harmonics > 0 ? "variable" : "constant");
+  r.variable =
+      DesignFamily(problem, problem.family, variable_starts, r.profile, &pool, validation, progress,
+                   problem.family.harmonics > 0 ? "variable" : "constant", warm.variable);
   r.paper = Assess(problem, PaperSchedule(), r.profile, validation, "paper Table 1");
   r.ratio_to_constant = Ratio(r.variable, r.constant, true);
   r.ratio_to_switched = Ratio(r.variable, r.switched, false);

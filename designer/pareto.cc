@@ -48,33 +48,47 @@ std::vector<double> ParetoForceLimits(const DesignProblem& problem, int points) 
 std::vector<ParetoPoint> SweepParetoFronts(const DesignProblem& problem, int points,
                                            const ParetoCallback& progress) {
   const std::vector<double> limits = ParetoForceLimits(problem, points);
-  std::vector<ParetoPoint> out;
-  out.reserve(limits.size());
-  for (int k = 0; k < points; ++k) {
+  std::vector<ParetoPoint> out(limits.size());
+  // From the loosest limit down, each design also starting from the one
+  // before it (continuation along the front): a schedule that met a
+  // slightly looser limit is often a few steps from one that meets this
+  // one, where the problem's own starts, made for no limit, may not get
+  // inside in their budget.
+  WarmStarts warm;
+  for (int run = 0; run < points; ++run) {
+    const int k = points - 1 - run;
     DesignProblem p = problem;
     p.limits.peak_contact_force_N = limits[k];
     ParetoProgress where;
-    where.index = k;
+    where.index = run;
     where.count = points;
     where.force_limit_N = limits[k];
     if (progress) progress(where);
     const auto start = std::chrono::steady_clock::now();
-    const DesignResult r = Design(p, [&](const SearchProgress& s) {
-      if (!progress) return;
-      ParetoProgress inner = where;
-      inner.stage = &s;
-      progress(inner);
-    });
-    ParetoPoint point;
+    const DesignResult r = Design(
+        p,
+        [&](const SearchProgress& s) {
+          if (!progress) return;
+          ParetoProgress inner = where;
+          inner.stage = &s;
+          progress(inner);
+        },
+        warm);
+    ParetoPoint& point = out[k];
     point.force_limit_N = limits[k];
     point.scores.push_back(Measured(r.variable));
     if (r.constant) point.scores.push_back(Measured(*r.constant));
     if (r.switched) point.scores.push_back(Measured(*r.switched));
     point.simulations = r.simulations;
     point.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    out.push_back(point);
+    auto keep = [](const FamilyDesign& f, std::vector<double>* x) {
+      if (f.feasible) *x = f.x;  // else the last feasible one stays
+    };
+    keep(r.variable, &warm.variable);
+    if (r.constant) keep(*r.constant, &warm.constant);
+    if (r.switched) keep(*r.switched, &warm.switched);
     if (progress) {
-      where.done = &out.back();
+      where.done = &point;
       progress(where);
     }
   }

@@ -103,7 +103,22 @@ SearchResult RunSearch(const SearchInput& in, const ProgressCallback& progress) 
         &state, starts[k], screening ? in.screening_evaluations : in.gradient_evaluations);
     result.stages.push_back(state.EndStage(stop));
   }
-  if (screening && !state.OutOfTime()) {
+  // A screen in which no start reached a feasible point (a binding force
+  // limit, say) ranks the starts by how far outside they still are, which
+  // says little about where they end: it is dropped, and every start runs
+  // its whole budget from the start, as without a screen. (Going on from
+  // where a screen stopped is not the same: the method's local model starts
+  // afresh there, and on the default problem's Pareto sweep that lost the
+  // one point only the designed schedule meets.)
+  if (screening && !state.best().feasible) {
+    for (std::size_t k = 0; k < starts.size(); ++k) {
+      if (state.OutOfTime()) break;
+      state.BeginStage("gradient from start " + std::to_string(k + 1) + " (screen inconclusive)",
+                       GradientAlgorithm(in));
+      const std::string stop = GradientStage(&state, starts[k], in.gradient_evaluations);
+      result.stages.push_back(state.EndStage(stop));
+    }
+  } else if (screening && !state.OutOfTime()) {
     const std::vector<double> from =
         state.best().feasible ? state.best().x : state.least_violating().x;
     if (!from.empty()) {

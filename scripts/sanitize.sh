@@ -13,9 +13,10 @@
 # What CI's run (this script without --all) leaves out, and why: one whole
 # design of the reduced test problem takes about 3 min here under these
 # sanitizers, and a few tests run many of them.
-#   - The 11 tests labelled whole_design (tests/test_labels.cmake: Design.*,
+#   - The 14 tests labelled whole_design (tests/test_labels.cmake: Design.*,
 #     SearchScreening.*, Search.NeverLosesItsFeasibleStartAndEndsFeasible once per gradient
-#     method, three DesignCli tests, among them the Pareto sweep): 1.5 to
+#     method, three DesignCli tests, among them the Pareto sweep, and
+#     SweepParetoFronts.*): 1.5 to
 #     13 min each, about 30 min together when there were 7 (measured under
 #     load in the session before this script ran in CI). Their code still
 #     runs instrumented: the SIGTERM test below runs `vic design` of the

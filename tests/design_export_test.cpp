@@ -350,9 +350,10 @@ TEST(DesignCli, ParetoSweepWritesEveryFamilyAtAscendingLimitsAndItsFigure) {
   const std::string out = dir / "out";
   const RunResult r = Vic("design " + problem + " --out " + out + " --pareto 2", dir);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
-  // Progress: a count for the sweep, and the sweep's own stages.
-  EXPECT_NE(r.err.find("pareto 1/2: limit 9 N"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("pareto 2/2: limit 36 N"), std::string::npos) << r.err;
+  // Progress: a count for the sweep, which runs from the loosest limit
+  // down, and the sweep's own stages.
+  EXPECT_NE(r.err.find("pareto 1/2: limit 36 N"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("pareto 2/2: limit 9 N"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("pareto 2/2 [variable]"), std::string::npos) << r.err;
   EXPECT_NE(r.out.find("wrote " + out + "/pareto.png"), std::string::npos) << r.out;
   const std::string png = ReadText(out + "/pareto.png");

@@ -118,6 +118,44 @@ TEST(Design, EachTighteningRoundSaysWhatItChangedAndWhy) {
   EXPECT_TRUE(named);
 }
 
+// The number of starts a family's first stage simulated ("5 starts (2
+// outside the cheap constraints)").
+int StartCount(const FamilyDesign& f) {
+  EXPECT_FALSE(f.stages.empty());
+  EXPECT_EQ(f.stages.front().stage, "start");
+  return std::stoi(f.stages.front().stop_reason);
+}
+
+// A Pareto sweep hands each design the one before it (WarmStarts): each
+// family gets the warm point as one more start, simulated as the others,
+// so that its first stage already knows a point as good as the earlier
+// design; a vector of another family's size is not a start of this one.
+TEST(Design, AWarmStartJoinsEachFamilysStartsAndOneOfAnotherSizeDoesNot) {
+  const DesignProblem p = ReducedDesignProblem();
+  const DesignResult cold = Design(p, nullptr);
+  ASSERT_TRUE(cold.variable.feasible && cold.constant && cold.constant->feasible && cold.switched &&
+              cold.switched->feasible);
+  WarmStarts warm;
+  warm.variable = cold.variable.x;
+  warm.constant = cold.constant->x;
+  warm.switched = cold.switched->x;
+  const DesignResult r = Design(p, nullptr, warm);
+  EXPECT_EQ(StartCount(r.variable), StartCount(cold.variable) + 1);
+  EXPECT_EQ(StartCount(*r.constant), StartCount(*cold.constant) + 1);
+  EXPECT_EQ(StartCount(*r.switched), StartCount(*cold.switched) + 1);
+  // The cold design's result satisfies the first round's constraints (the
+  // last round's were tighter), so the start stage knows its objective.
+  EXPECT_LE(r.variable.stages.front().objective_after_m,
+            cold.variable.design_objective_m * (1.0 + 1e-12));
+  EXPECT_LE(r.variable.design_objective_m, cold.variable.design_objective_m * (1.0 + 1e-12));
+
+  WarmStarts wrong;
+  wrong.variable = cold.constant->x;  // the constant family's size
+  const DesignResult same = Design(p, nullptr, wrong);
+  EXPECT_EQ(StartCount(same.variable), StartCount(cold.variable));
+  EXPECT_EQ(same.variable.x, cold.variable.x);
+}
+
 TEST(Design, InfeasibleBoundsEndWithTheBindingConstraints) {
   DesignProblem p = ReducedDesignProblem();
   // H below lambda_min(M_e) ~ 0.13 kg everywhere: Assumption 3 cannot hold.

@@ -1,7 +1,9 @@
 // Tests of designer/pareto: the range rule of the sweep's force limits
 // (geometric from L / 2 to 2 L, ascending, L itself in the middle of an odd
-// count) and its refusals. The sweep itself runs through `vic design
-// --pareto` in design_export_test.
+// count) and its refusals, and the order of the sweep (loosest limit first,
+// each design warm-started from the one before, points returned ascending).
+// The sweep's outputs are tested through `vic design --pareto` in
+// design_export_test.
 
 #include "vic/designer/pareto.h"
 
@@ -11,6 +13,9 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
+
+#include "designer_test_support.h"
 
 namespace vic::design {
 namespace {
@@ -57,6 +62,29 @@ TEST(ParetoForceLimits, RefuseACountOutOfRangeOrAProblemWithoutALimit) {
           << e.what();
     }
   }
+}
+
+// The sweep runs from the loosest limit down (so that each design can
+// start from the one before it, which met a looser limit) and returns its
+// points in ascending order; the progress counts designs as they run.
+TEST(SweepParetoFronts, RunsFromTheLoosestLimitDownAndReturnsThePointsAscending) {
+  DesignProblem p = vic::testing::ReducedDesignProblem();
+  p.switched_baseline = false;
+  std::vector<double> run_order;
+  std::vector<int> run_index;
+  const std::vector<ParetoPoint> points = SweepParetoFronts(p, 2, [&](const ParetoProgress& w) {
+    if (w.stage != nullptr || w.done != nullptr) return;
+    run_order.push_back(w.force_limit_N);
+    run_index.push_back(w.index);
+  });
+  const std::vector<double> limits = ParetoForceLimits(p, 2);
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_EQ(points[0].force_limit_N, limits[0]);
+  EXPECT_EQ(points[1].force_limit_N, limits[1]);
+  EXPECT_LT(points[0].force_limit_N, points[1].force_limit_N);
+  EXPECT_EQ(run_order, (std::vector<double>{limits[1], limits[0]}));
+  EXPECT_EQ(run_index, (std::vector<int>{0, 1}));
+  for (const ParetoPoint& q : points) EXPECT_GT(q.simulations, 0);
 }
 
 }  // namespace

@@ -99,6 +99,43 @@ TEST(SearchScreening, EveryStartGetsTheScreenAndTheBestPointTheWholeBudget) {
   EXPECT_GT(one.stages[1].cheap_evaluations, in.screening_evaluations);
 }
 
+// A screen in which no start gets inside the constraints says nothing
+// about where the starts end: it is dropped, and every start then runs the
+// whole budget from its own start (not from where its screen stopped).
+TEST(SearchScreening, AScreenThatFindsNothingFeasibleIsDroppedForWholeStagesFromTheStarts) {
+  vic::testing::ReducedSearch fx("test");
+  SearchInput& in = fx.in;
+  // Two starts outside C3 (D - alpha H = 5 - 10 or 5 - 12 N s/m < 0); a
+  // screen of one evaluation only evaluates them where they are.
+  auto outside = [&](double alpha) {
+    std::vector<double> x;
+    EXPECT_TRUE(fx.family.Encode(
+        ConstantSchedule(0.2 * Matrix3d::Identity(), 5.0 * Matrix3d::Identity(),
+                         8000.0 * Matrix3d::Identity(), alpha, fx.problem.omega_rad_per_s()),
+        &x, nullptr));
+    return x;
+  };
+  in.starts = {outside(50.0), outside(60.0)};
+  in.random_starts = 0;
+  in.gradient_evaluations = 12;
+  in.screening_evaluations = 1;
+  const SearchResult r = RunSearch(in, [](const SearchProgress&) {});
+  // start, two screens, two whole stages, then at most the restarts.
+  ASSERT_GE(r.stages.size(), 5u);
+  for (int k = 1; k <= 2; ++k) {
+    EXPECT_EQ(r.stages[k].stage, "gradient from start " + std::to_string(k) + " (screen)");
+    EXPECT_FALSE(std::isfinite(r.stages[k].objective_after_m)) << "a screen found a feasible point";
+  }
+  for (int k = 1; k <= 2; ++k) {
+    const StageReport& s = r.stages[2 + k];
+    EXPECT_EQ(s.stage, "gradient from start " + std::to_string(k) + " (screen inconclusive)");
+    EXPECT_GT(s.cheap_evaluations, in.screening_evaluations) << s.stage;
+    EXPECT_LE(s.cheap_evaluations, in.gradient_evaluations) << s.stage;
+  }
+  for (const StageReport& s : r.stages)
+    EXPECT_NE(s.stage, "gradient from the best screened point") << "the screen was not dropped";
+}
+
 INSTANTIATE_TEST_SUITE_P(Methods, Search,
                          ::testing::Values(GradientMethod::kCcsaq, GradientMethod::kSlsqp,
                                            GradientMethod::kMma),

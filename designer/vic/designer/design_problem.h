@@ -185,22 +185,24 @@ struct SearchOptions {
   std::uint64_t seed = 1;
   /// The method of the gradient stages.
   GradientMethod gradient_method = GradientMethod::kCcsaq;
-  /// Gradient evaluations of the gradient stage from each start (each one
-  /// the objective's gradient over every scenario: an adjoint or a
-  /// forward-mode pass, docs/design.md gives the costs). 0 skips the stage.
-  int gradient_evaluations = 30;
+  /// Gradient evaluations of a gradient stage (each one the objective's
+  /// gradient over every scenario: an adjoint or a forward-mode pass,
+  /// docs/design.md gives the costs). 0 skips the stage.
+  int gradient_evaluations = 25;
   /// Gradient stages from the best point once every start has had its own,
   /// each with gradient_evaluations and a fresh local model; they end at the
   /// first that does not improve the best point by 0.1 %.
-  int best_point_restarts = 1;
+  int best_point_restarts = 2;
   /// Screening: with several starts, each one's gradient stage first gets
   /// only this many evaluations; the best point they reach then gets the
   /// whole gradient_evaluations (before the best-point restarts). 0, or a
   /// value not below gradient_evaluations, gives every start the whole
-  /// budget. On the default problem a screen of 10 made the result the same
-  /// for seeds 1-5 (the random starts never won a screen) at about 1.2 times
-  /// the time (docs/design.md).
-  int screening_evaluations = 0;
+  /// budget. The budget then goes to one path instead of being spread over
+  /// the starts: on the default problem, seeds 1-10, a screen of 5 with two
+  /// restarts and 25 evaluations a stage gave designed / constant 0.570 to
+  /// 0.573 with 27 % fewer simulations than no screen, one restart and 30
+  /// a stage (0.569 to 0.633; docs/design.md).
+  int screening_evaluations = 5;
   /// Seeded starts added around the first start of each family's search.
   int random_starts = 2;
   /// Derivative-free polish (NLopt LN_COBYLA) after the gradient stage:

@@ -113,10 +113,20 @@ struct DesignResult {
 /// D0 / (2 H0), which gives C3 = D0/2 and C2 = K0 + D0^2/(4 H0) > 0.
 StartGains DefaultStart(const DesignProblem& problem, const TrajectoryProfile& profile);
 
+/// Decision vectors of an earlier design of the same problem under other
+/// limits (the neighbouring point of a Pareto sweep), one per family, that
+/// the search also starts from: each is appended to that family's starts
+/// (after the ones Design() makes itself, so the random starts do not
+/// move). An empty vector, or one of another family's size, adds nothing.
+struct WarmStarts {
+  std::vector<double> constant, switched, variable;
+};
+
 /// Runs the design. Throws std::invalid_argument for a problem that fails
 /// IsValid(), a gait out of the leg's reach, or a scenario that cannot start
 /// (the message names the field); an infeasible problem is not an
 /// exception (variable.feasible = false, with the binding constraints).
-DesignResult Design(const DesignProblem& problem, const ProgressCallback& progress);
+DesignResult Design(const DesignProblem& problem, const ProgressCallback& progress,
+                    const WarmStarts& warm = {});
 
 }  // namespace vic::design

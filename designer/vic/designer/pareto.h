@@ -62,10 +62,13 @@ struct ParetoProgress {
 using ParetoCallback = std::function<void(const ParetoProgress&)>;
 
 /// The sweep: Design() of `problem` with limits.peak_contact_force_N set to
-/// each of ParetoForceLimits(problem, points), in ascending order. The
-/// result depends only on the problem (its seed) and `points`, not on the
-/// thread count. Throws std::invalid_argument as ParetoForceLimits and
-/// Design do.
+/// each of ParetoForceLimits(problem, points), run from the loosest limit
+/// down, each design also starting from the previous one's feasible
+/// schedules (WarmStarts); the points are returned in ascending order of
+/// the limit, and ParetoProgress::index counts the designs in the order
+/// they run. The result depends only on the problem (its seed) and
+/// `points`, not on the thread count. Throws std::invalid_argument as
+/// ParetoForceLimits and Design do.
 std::vector<ParetoPoint> SweepParetoFronts(const DesignProblem& problem, int points,
                                            const ParetoCallback& progress);
 

@@ -17,7 +17,9 @@
 //    differentiating each run's maximum where it occurs.
 //  - with several starts and SearchInput::screening_evaluations > 0, the
 //    stages from the starts are screens of that many evaluations, and the
-//    best point they reach goes on with the whole budget.
+//    best point they reach goes on with the whole budget; if no screen
+//    reached a feasible point, the screen is dropped and every start gets
+//    the whole budget from its start, as without one.
 //  - SearchInput::best_point_restarts more gradient stages from the best
 //    point, each with a fresh local model, until one gains less than 0.1 %.
 //  - optionally (SearchOptions::local_evaluations > 0) a derivative-free
