@@ -1,6 +1,8 @@
 #include "vic/designer/nlopt_adapter.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstddef>
 #include <nlopt.hpp>
 #include <stdexcept>
 
@@ -13,17 +15,31 @@ struct Data {
   bool stopped = false;
 };
 
-double Objective(unsigned, const double* x, double* grad, void* d) {
+// Once the stop callback says stop, nothing more is evaluated: NLopt is
+// told to stop and gets values it cannot take for a best point (an
+// objective of +inf, every constraint violated), which its methods check
+// for a forced stop before they use; the caller's bookkeeping keeps the
+// best point, not NLopt's.
+double Objective(unsigned n, const double* x, double* grad, void* d) {
   Data& data = *static_cast<Data*>(d);
-  if (data.problem->should_stop && data.problem->should_stop()) {
+  if (!data.stopped && data.problem->should_stop && data.problem->should_stop()) {
     data.stopped = true;
     data.opt->force_stop();
+  }
+  if (data.stopped) {
+    if (grad) std::fill(grad, grad + n, 0.0);
+    return HUGE_VAL;
   }
   return data.problem->objective(x, grad);
 }
 
-void Constraints(unsigned, double* result, unsigned, const double* x, double* grad, void* d) {
+void Constraints(unsigned m, double* result, unsigned n, const double* x, double* grad, void* d) {
   const Data& data = *static_cast<const Data*>(d);
+  if (data.stopped) {
+    std::fill(result, result + m, HUGE_VAL);
+    if (grad) std::fill(grad, grad + static_cast<std::size_t>(m) * n, 0.0);
+    return;
+  }
   data.problem->constraints(x, result, grad);
 }
 

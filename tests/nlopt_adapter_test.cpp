@@ -89,10 +89,50 @@ TEST(NloptAdapter, TheStopCallbackEndsTheRunAndIsReported) {
   s.ftol_rel = 0.0;
   std::vector<double> x = {-1.0, -1.0};
   EXPECT_EQ(RunNlopt(nlopt::LD_CCSAQ, p, s, &x), "budget or time limit reached");
-  // Asked before each evaluation: the one that finds the budget spent still
-  // runs (NLopt needs its value) and the run ends there.
-  EXPECT_EQ(evaluations, 4);
+  // Asked before each evaluation: the one that finds the budget spent does
+  // not run (a time limit is not overrun by one more simulation).
+  EXPECT_EQ(evaluations, 3);
 }
+
+// Every method the search uses stops at the stop callback without one more
+// evaluation of the objective or of the constraints.
+class NloptStop : public ::testing::TestWithParam<int> {};
+
+TEST_P(NloptStop, NothingIsEvaluatedOnceTheStopCallbackSaysStop) {
+  int evaluations = 0, constraint_calls = 0;
+  NloptProblem p = Quadratic(&evaluations);
+  const auto constraints = p.constraints;
+  p.constraints = [&](const double* x, double* c, double* J) {
+    ++constraint_calls;
+    constraints(x, c, J);
+  };
+  p.should_stop = [&evaluations] { return evaluations >= 3; };
+  NloptSettings s;
+  s.max_evaluations = 500;
+  s.xtol_rel = 1e-14;
+  s.ftol_rel = 0.0;
+  s.initial_step = {0.5, 0.5};
+  std::vector<double> x = {-1.0, -1.0};
+  EXPECT_EQ(RunNlopt(GetParam(), p, s, &x), "budget or time limit reached");
+  EXPECT_EQ(evaluations, 3);
+  EXPECT_LE(constraint_calls, 3);
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, NloptStop,
+                         ::testing::Values(nlopt::LD_CCSAQ, nlopt::LD_MMA, nlopt::LD_SLSQP,
+                                           nlopt::LN_COBYLA),
+                         [](const ::testing::TestParamInfo<int>& i) {
+                           switch (i.param) {
+                             case nlopt::LD_CCSAQ:
+                               return std::string("ccsaq");
+                             case nlopt::LD_MMA:
+                               return std::string("mma");
+                             case nlopt::LD_SLSQP:
+                               return std::string("slsqp");
+                             default:
+                               return std::string("cobyla");
+                           }
+                         });
 
 TEST(NloptAdapter, AStartOutsideTheBoxIsClampedAndTheEvaluationBudgetHolds) {
   int evaluations = 0;
