@@ -487,4 +487,26 @@ std::vector<std::string> DesignConstraints::Describe(const double* g, double tol
   return out;
 }
 
+double ScaleHarmonicsInside(const ScheduleFamily& family, const DesignConstraints& constraints,
+                            std::vector<double>* x) {
+  constexpr int kSteps = 30;  // f to within 2^-30
+  VIC_THROW_UNLESS(static_cast<int>(x->size()) == family.size(),
+                   "x has " << x->size() << " variables, the family " << family.size());
+  auto scaled = [&](double f) {
+    std::vector<double> y = *x;
+    for (int i = 0; i < family.size(); ++i)
+      if (family.IsHarmonic(i)) y[i] *= f;
+    return y;
+  };
+  if (constraints.MaxViolation(x->data()) <= 0.0) return 1.0;
+  if (constraints.MaxViolation(scaled(0.0).data()) > 0.0) return 0.0;
+  double inside = 0.0, outside = 1.0;
+  for (int k = 0; k < kSteps; ++k) {
+    const double f = 0.5 * (inside + outside);
+    (constraints.MaxViolation(scaled(f).data()) <= 0.0 ? inside : outside) = f;
+  }
+  *x = scaled(inside);
+  return inside;
+}
+
 }  // namespace vic::design

@@ -69,6 +69,19 @@ FamilyDesign DesignFamily(const DesignProblem& problem, const ScheduleFamilyOpti
   ExtraMargins extra{};
   for (int round = 0;; ++round) {
     const DesignConstraints constraints(work, family, profile, samples, extra);
+    // The last design usually fails the raised margins at the new samples
+    // by a hair: the round starts from it scaled just inside them, so that
+    // it improves on it instead of hoping that its gradient method, started
+    // outside, lands near it (on a 30 N m variant of the default problem one
+    // such round ended at 8.8 mm from a 0.81 mm design).
+    if (round > 0 && family.harmonics() > 0) {
+      const double f = ScaleHarmonicsInside(family, constraints, &starts.front());
+      if (f > 0.0 && f < 1.0) {
+        d.tightenings.push_back(
+            "round " + std::to_string(round + 1) + ": the last design's harmonics scaled by " +
+            FormatNumber(f, "%.6f") + " to start inside the raised margins and new samples");
+      }
+    }
     const TrackingObjective objective(work, problem.search.design_dt_s, pool);
     SearchInput in;
     in.problem = &work;

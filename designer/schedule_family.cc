@@ -33,10 +33,11 @@ ScheduleFamily::ScheduleFamily(const ScheduleFamilyOptions& options, const Desig
   auto entry_name = [](const Entry& e) {
     return std::to_string(e.i + 1) + std::to_string(e.j + 1);
   };
-  auto add = [&](const std::string& name, double lo, double hi) {
+  auto add = [&](const std::string& name, double lo, double hi, bool harmonic = false) {
     names_.push_back(name);
     lower_.push_back(lo);
     upper_.push_back(hi);
+    harmonic_.push_back(harmonic);
   };
   const double c = bounds.max_relative_coupling, h = bounds.max_relative_harmonic;
   for (int m = 0; m < 3; ++m) {
@@ -46,9 +47,9 @@ ScheduleFamily::ScheduleFamily(const ScheduleFamilyOptions& options, const Desig
       add(std::string(kMatrix[m]) + "0_" + entry_name(entries_[q]), -c, c);
     for (int k = 1; k <= options.harmonics; ++k) {
       for (const Entry& e : entries_)
-        add(std::string(kMatrix[m]) + "c" + std::to_string(k) + "_" + entry_name(e), -h, h);
+        add(std::string(kMatrix[m]) + "c" + std::to_string(k) + "_" + entry_name(e), -h, h, true);
       for (const Entry& e : entries_)
-        add(std::string(kMatrix[m]) + "s" + std::to_string(k) + "_" + entry_name(e), -h, h);
+        add(std::string(kMatrix[m]) + "s" + std::to_string(k) + "_" + entry_name(e), -h, h, true);
     }
   }
   add("alpha", 0.0, 1.0);
@@ -58,6 +59,7 @@ ScheduleFamily::ScheduleFamily(const ScheduleFamilyOptions& options, const Desig
       names_.push_back("stance." + names_[i]);
       lower_.push_back(lower_[i]);
       upper_.push_back(upper_[i]);
+      harmonic_.push_back(harmonic_[i]);
       names_[i] = "swing." + names_[i];
     }
   }

@@ -261,5 +261,61 @@ TEST(Preconditions, DesignConstraintsRejectAnInvalidProblemOrAProfileOfAnotherGa
                         "groups = 0");
 }
 
+// ScaleHarmonicsInside: the largest factor on the harmonics that satisfies
+// the constraints, to 2^-30, the rest of the point kept; 1 for a point
+// inside; 0, the point unchanged, when even its constant schedule fails.
+TEST(ScaleHarmonicsInside, FindsTheLargestFactorOnTheHarmonicsThatSatisfiesTheConstraints) {
+  const DesignProblem p = ReducedDesignProblem();
+  const TrajectoryProfile profile = Profile(p);
+  const ScheduleFamily f(p.family, p.bounds, p.omega_rad_per_s());
+  const DesignConstraints c(p, f, profile, p.design_samples, ExtraMargins{});
+  auto constant = [&](double D, double alpha) {
+    std::vector<double> x;
+    EXPECT_TRUE(
+        f.Encode(ConstantSchedule(0.2 * Matrix3d::Identity(), D * Matrix3d::Identity(),
+                                  8000.0 * Matrix3d::Identity(), alpha, p.omega_rad_per_s()),
+                 &x, nullptr));
+    return x;
+  };
+  // The reduced problem's start, inside; with the first cosine of K at 0.9
+  // of K0 its rate breaks C4 (alpha K0 = 40000 N/(m s) against Kdot / 2 up
+  // to 22600 N/(m s) at alpha K down to 4000 N/(m s)).
+  std::vector<double> inside = constant(24.0, 5.0);
+  ASSERT_LE(c.MaxViolation(inside.data()), 0.0);
+  std::vector<double> x = inside;
+  int harmonics = 0;
+  for (int i = 0; i < f.size(); ++i) {
+    if (!f.IsHarmonic(i)) continue;
+    ++harmonics;
+    if (f.names()[i].rfind("Kc1_", 0) == 0) x[i] = 0.9;
+  }
+  EXPECT_EQ(harmonics, 3 * 2 * 3);  // H, D, K x cos, sin x 3 diagonal entries
+  ASSERT_GT(c.MaxViolation(x.data()), 0.0);
+  const std::vector<double> before = x;
+  const double factor = ScaleHarmonicsInside(f, c, &x);
+  ASSERT_GT(factor, 0.0);
+  ASSERT_LT(factor, 1.0);
+  EXPECT_LE(c.MaxViolation(x.data()), 0.0);
+  std::vector<double> beyond = before;
+  for (int i = 0; i < f.size(); ++i) {
+    EXPECT_EQ(x[i], f.IsHarmonic(i) ? before[i] * factor : before[i]) << f.names()[i];
+    if (f.IsHarmonic(i)) beyond[i] *= factor + std::ldexp(1.0, -30);
+  }
+  EXPECT_GT(c.MaxViolation(beyond.data()), 0.0) << "a larger factor also satisfies them";
+
+  std::vector<double> same = inside;
+  EXPECT_EQ(ScaleHarmonicsInside(f, c, &same), 1.0);
+  EXPECT_EQ(same, inside);
+
+  // D - alpha H = 5 - 10 N s/m < 0: no factor helps a constant part that
+  // fails C3.
+  std::vector<double> hopeless = constant(5.0, 50.0);
+  for (int i = 0; i < f.size(); ++i)
+    if (f.names()[i].rfind("Kc1_", 0) == 0) hopeless[i] = 0.9;
+  const std::vector<double> kept = hopeless;
+  EXPECT_EQ(ScaleHarmonicsInside(f, c, &hopeless), 0.0);
+  EXPECT_EQ(hopeless, kept);
+}
+
 }  // namespace
 }  // namespace vic::design

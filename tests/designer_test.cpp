@@ -118,6 +118,34 @@ TEST(Design, EachTighteningRoundSaysWhatItChangedAndWhy) {
   EXPECT_TRUE(named);
 }
 
+// A tightening round starts from the last design with its harmonics scaled
+// just enough to satisfy the raised margins at the new samples: inside its
+// cheap constraints, and with an objective next to the last design's (the
+// scaling is slight), so the round improves on the last design instead of
+// restarting from outside.
+TEST(Design, ATighteningRoundStartsInsideItsConditionsNextToTheLastDesign) {
+  DesignProblem p = io::DefaultDesignProblem();
+  p.search.gradient_evaluations = 10;
+  p.search.random_starts = 0;
+  p.search.best_point_restarts = 0;
+  p.constant_baseline = false;
+  p.switched_baseline = false;
+  const DesignResult r = Design(p, nullptr);
+  const FamilyDesign& f = r.variable;
+  ASSERT_GE(f.tightening_rounds, 1) << "the short search needed no tightening round";
+  int rounds_seen = 0;
+  for (std::size_t i = 1; i < f.stages.size(); ++i) {
+    const StageReport& s = f.stages[i];
+    if (s.stage.find(": start") == std::string::npos) continue;
+    ++rounds_seen;
+    EXPECT_NE(s.stop_reason.find("(0 outside the cheap constraints)"), std::string::npos)
+        << s.stage << ": " << s.stop_reason;
+    const double last = f.stages[i - 1].objective_after_m;  // the last round's result
+    EXPECT_LE(s.objective_after_m, 1.05 * last) << s.stage;
+  }
+  EXPECT_EQ(rounds_seen, f.tightening_rounds);
+}
+
 // The number of starts a family's first stage simulated ("5 starts (2
 // outside the cheap constraints)").
 int StartCount(const FamilyDesign& f) {

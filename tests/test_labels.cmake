@@ -19,6 +19,7 @@ set(whole_design_patterns
     "designer_test:^Design[.]InfeasibleBoundsEndWithTheBindingConstraints$"
     "designer_test:^Design[.]EachTighteningRoundSaysWhatItChangedAndWhy$"
     "designer_test:^Design[.]AWarmStartJoinsEachFamilysStartsAndOneOfAnotherSizeDoesNot$"
+    "designer_test:^Design[.]ATighteningRoundStartsInsideItsConditionsNextToTheLastDesign$"
     "search_test:^SearchScreening[.]EveryStartGetsTheScreenAndTheBestPointTheWholeBudget$"
     "search_test:^SearchScreening[.]AScreenThatFindsNothingFeasibleIsDroppedForWholeStagesFromTheStarts$"
     "pareto_test:^SweepParetoFronts[.]RunsFromTheLoosestLimitDownAndReturnsThePointsAscending$"

@@ -146,4 +146,16 @@ class DesignConstraints {
   int per_schedule_ = 0;
 };
 
+/// Scales the harmonic coefficients of x (ScheduleFamily::IsHarmonic; the
+/// constant parts and alpha kept) by the largest factor f in [0, 1] for
+/// which x satisfies `constraints` (MaxViolation <= 0), found by bisection
+/// to within 2^-30, and returns f. Scaling the harmonics down moves every
+/// schedule condition towards the constant schedule's, so a point that
+/// fails by a hair (the last design under a tightening round's raised
+/// margins and finer samples) comes back inside next to where it was.
+/// Returns 1 (x unchanged) when x already satisfies them, 0 (x unchanged)
+/// when not even its constant schedule does.
+double ScaleHarmonicsInside(const ScheduleFamily& family, const DesignConstraints& constraints,
+                            std::vector<double>* x);
+
 }  // namespace vic::design

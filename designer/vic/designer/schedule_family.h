@@ -47,6 +47,10 @@ class ScheduleFamily {
   const std::vector<double>& upper() const { return upper_; }
   /// Variable names, for reports: "H0_11", "Kc1_22", "Ds2_13", "alpha".
   const std::vector<std::string>& names() const { return names_; }
+  /// Whether variable i is a harmonic coefficient (c_k or s_k, relative to
+  /// its entry's constant part): 0 for all of them gives the constant
+  /// schedule of the same constant parts and alpha.
+  bool IsHarmonic(int i) const { return harmonic_[static_cast<std::size_t>(i)]; }
   /// What a variable at its bound means, for infeasibility reports:
   /// "bounds.H_kg upper (1 kg)" for H0_11 at u = 1.
   std::string BoundDescription(int variable, bool upper) const;
@@ -92,6 +96,7 @@ class ScheduleFamily {
   int schedule_size_ = 0;
   bool EncodeOne(const ImpedanceSchedule& s, std::vector<double>* x, std::string* why) const;
   std::vector<double> lower_, upper_;
+  std::vector<bool> harmonic_;
   std::vector<std::string> names_;
 };
 
