@@ -13,7 +13,7 @@
 # What CI's run (this script without --all) leaves out, and why: one whole
 # design of the reduced test problem takes about 3 min here under these
 # sanitizers, and a few tests run many of them.
-#   - The 14 tests labelled whole_design (tests/test_labels.cmake: Design.*,
+#   - The 15 tests labelled whole_design (tests/test_labels.cmake: Design.*,
 #     SearchScreening.*, Search.NeverLosesItsFeasibleStartAndEndsFeasible once per gradient
 #     method, three DesignCli tests, among them the Pareto sweep, and
 #     SweepParetoFronts.*): 1.5 to
