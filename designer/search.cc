@@ -119,13 +119,11 @@ SearchResult RunSearch(const SearchInput& in, const ProgressCallback& progress) 
       result.stages.push_back(state.EndStage(stop));
     }
   } else if (screening && !state.OutOfTime()) {
-    const std::vector<double> from =
-        state.best().feasible ? state.best().x : state.least_violating().x;
-    if (!from.empty()) {
-      state.BeginStage("gradient from the best screened point", GradientAlgorithm(in));
-      const std::string stop = GradientStage(&state, from, in.gradient_evaluations);
-      result.stages.push_back(state.EndStage(stop));
-    }
+    // (A screen reached a feasible point: the best one goes on.)
+    const std::vector<double> from = state.best().x;
+    state.BeginStage("gradient from the best screened point", GradientAlgorithm(in));
+    const std::string stop = GradientStage(&state, from, in.gradient_evaluations);
+    result.stages.push_back(state.EndStage(stop));
   }
   for (int r = 0; r < in.best_point_restarts; ++r) {
     if (state.OutOfTime() || in.gradient_evaluations <= 0 || !state.best().feasible) break;
