@@ -83,16 +83,22 @@ TEST(Design, ReducedProblemIsCertifiedAndNoWorseThanConstant) {
 
 // The default problem with one short search (10 gradient evaluations, one
 // start, no baselines): its schedule leans on C4 between the 64 design
-// samples, and the certifier sends it back. Every round says what it
-// changed, and the sample doublings it reports are the ones the last round
-// used.
-TEST(Design, EachTighteningRoundSaysWhatItChangedAndWhy) {
+// samples, and the certifier sends it back.
+DesignProblem ShortDefaultSearch() {
   DesignProblem p = io::DefaultDesignProblem();
   p.search.gradient_evaluations = 10;
   p.search.random_starts = 0;
   p.search.best_point_restarts = 0;
   p.constant_baseline = false;
   p.switched_baseline = false;
+  return p;
+}
+
+// The short search of the default problem (above): every round says what it
+// changed, and the sample doublings it reports are the ones the last round
+// used.
+TEST(Design, EachTighteningRoundSaysWhatItChangedAndWhy) {
+  const DesignProblem p = ShortDefaultSearch();
   const DesignResult r = Design(p, nullptr);
   const FamilyDesign& f = r.variable;
   ASSERT_TRUE(f.accepted);
@@ -124,12 +130,7 @@ TEST(Design, EachTighteningRoundSaysWhatItChangedAndWhy) {
 // scaling is slight), so the round improves on the last design instead of
 // restarting from outside.
 TEST(Design, ATighteningRoundStartsInsideItsConditionsNextToTheLastDesign) {
-  DesignProblem p = io::DefaultDesignProblem();
-  p.search.gradient_evaluations = 10;
-  p.search.random_starts = 0;
-  p.search.best_point_restarts = 0;
-  p.constant_baseline = false;
-  p.switched_baseline = false;
+  const DesignProblem p = ShortDefaultSearch();
   const DesignResult r = Design(p, nullptr);
   const FamilyDesign& f = r.variable;
   ASSERT_GE(f.tightening_rounds, 1) << "the short search needed no tightening round";
