@@ -116,12 +116,14 @@ void BM_TrajectoryProfilePaper(benchmark::State& state) {
 BENCHMARK(BM_TrajectoryProfilePaper)->Unit(benchmark::kMicrosecond);
 
 // Assumption 3 (both sides, 4001 samples) and Theorem 1 (1001 samples) on a
-// precomputed profile: the per-schedule cost of the trajectory checks.
+// precomputed profile in the sampled fast mode: the per-schedule cost of
+// the sampled trajectory checks.
 void BM_TrajectoryChecksPaper(benchmark::State& state) {
   const ImpedanceSchedule s = PaperSchedule();
   TrajectoryProfile p;
   ComputeTrajectoryProfile(PaperLeg(), CycloidGait(GaitParameters{}), 1e-3, &p, nullptr);
-  const CertifierOptions o;
+  CertifierOptions o;
+  o.certify_trajectory = false;
   const Matrix3d X = 0.01 * Matrix3d::Identity();
   for (auto _ : state) {
     const ConditionResult a = CheckAssumption3(s, p, false, o);
@@ -156,7 +158,7 @@ BENCHMARK(BM_CertifyC2WithEnclosure)
 
 // Assumption 3 (lower side) and Theorem 1 certified for all t on the
 // desired motion (trajectory_certifier.h, tube 0): the interval enclosures
-// of M_e over every 1 ms piece of the paper's gait, and their splits.
+// of M_e over the pieces of the paper's gait, and their splits.
 void BM_CertifyTrajectoryPaper(benchmark::State& state) {
   const ImpedanceSchedule s =
       ConstantSchedule(0.2 * Matrix3d::Identity(), 20.0 * Matrix3d::Identity(),

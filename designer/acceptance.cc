@@ -1,5 +1,6 @@
 #include "vic/designer/acceptance.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <utility>
@@ -48,7 +49,42 @@ std::string DescribeFailure(const ConditionResult& r) {
   return m.str();
 }
 
+std::string TubeCoverageNote(double radius_m, double error_m) {
+  std::ostringstream m;
+  m.precision(3);
+  m << "Assumption 3 and Theorem 1 are certified for all t over a tube of " << radius_m * 1e3
+    << " mm around the desired motion; the validation runs' largest tracking error is "
+    << error_m * 1e3 << " mm, so ";
+  if (radius_m >= error_m) {
+    m << "the tube covers the simulated motions (positions; the runs do not record velocity "
+         "errors against the tube's velocity allowance)";
+  } else {
+    m << "the certificate does NOT cover the simulated motions: they leave the tube (raise "
+         "acceptance.tube_m to at least that error, if the margins allow)";
+  }
+  return m.str();
+}
+
 namespace {
+
+// The tube against the validation runs (docs/theory.md section 10,
+// "Acceptance"); a run that did not complete has no largest error to
+// compare, and is covered by nothing.
+void CheckTubeCoverage(const CertifierOptions& o, Assessment* a) {
+  a->tube_radius_m = o.certify_trajectory ? o.tube_radius_m : 0.0;
+  a->largest_tracking_error_m = 0.0;
+  bool complete = !a->validation.runs.empty();
+  for (const ScenarioRun& r : a->validation.runs) {
+    complete = complete && r.ok;
+    if (r.ok) a->largest_tracking_error_m = std::max(a->largest_tracking_error_m, r.max_error_m);
+  }
+  a->tube_covers_validation =
+      o.certify_trajectory && complete && a->tube_radius_m >= a->largest_tracking_error_m;
+  if (!o.certify_trajectory || a->validation.runs.empty()) return;
+  a->notes.push_back(complete ? TubeCoverageNote(a->tube_radius_m, a->largest_tracking_error_m)
+                              : "a validation run did not complete: the certificate's tube "
+                                "cannot be compared with the simulated motions");
+}
 
 void Validate(const ImpedanceSchedule& s, const ImpedanceSchedule* stance,
               const TrackingObjective& validation, Assessment* a) {
@@ -134,6 +170,7 @@ Assessment Assess(const DesignProblem& problem, const ImpedanceSchedule& s,
     a.notes.push_back(m.str());
   }
   Validate(s, nullptr, validation, &a);
+  CheckTubeCoverage(options.certifier, &a);
   return a;
 }
 

@@ -273,6 +273,13 @@ bool DesignProblem::IsValid(std::string* error) const {
     return fail("acceptance.certifier_intervals = " +
                 std::to_string(acceptance.certifier.initial_intervals) + ", expected 1 to " +
                 std::to_string(limits::kMaxCertifierIntervals) + " (src/vic/limits.h)");
+  const double tube = acceptance.certifier.tube_radius_m;
+  if (!(std::isfinite(tube) && tube >= 0.0 && tube <= 0.1))
+    return fail("acceptance.tube_m = " + std::to_string(tube) + ", expected 0 to 0.1 m");
+  const double tube_v = acceptance.certifier.tube_velocity_mps;
+  if (!(std::isfinite(tube_v) && tube_v >= 0.0 && tube_v <= 10.0))
+    return fail("acceptance.tube_velocity_mps = " + std::to_string(tube_v) +
+                ", expected 0 to 10 m/s");
   CertifierOptions certifier = acceptance.certifier;
   certifier.eps = eps;
   if (!certifier.IsValid(&why)) return fail("acceptance.certifier: " + why);

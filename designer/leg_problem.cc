@@ -3,8 +3,10 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "vic/designer/designer.h"
 #include "vic/format_number.h"
@@ -53,7 +55,21 @@ constexpr double kRateNoise_rad_per_s = 1e-2;
 constexpr double kDesignStep_s = 1e-3;
 constexpr double kValidationStep_s = 1e-4;
 
-std::string Num(double v) { return FormatNumber(v, "%.4g"); }
+// 4 significant digits as a user writes them: 57150, not 5.715e+04 (plain
+// decimal from 0.0001 to below 1e16, else "%.4g").
+std::string Num(double v) {
+  const double r = std::stod(FormatNumber(v, "%.4g"));
+  if (r == 0.0 || !(std::abs(r) >= 1e-4 && std::abs(r) < 1e16)) return FormatNumber(v, "%.4g");
+  const int decimals = std::max(0, 3 - static_cast<int>(std::floor(std::log10(std::abs(r)))));
+  char format[16];
+  std::snprintf(format, sizeof format, "%%.%df", decimals);
+  std::string out = FormatNumber(r, format);
+  if (out.find('.') != std::string::npos) {
+    out.erase(out.find_last_not_of('0') + 1);
+    if (out.back() == '.') out.pop_back();
+  }
+  return out;
+}
 
 // The largest step no longer than `most` that divides the control period.
 double StepWithin(double tick_s, double most) { return tick_s / std::ceil(tick_s / most - 1e-9); }

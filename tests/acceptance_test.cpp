@@ -59,5 +59,39 @@ TEST(Acceptance, RejectsAScheduleThatBreaksC4OnlyBetweenTheSamplesOfACoarseGrid)
   EXPECT_TRUE(c4);
 }
 
+// The certificate holds for the simulated motions only if the tube covers
+// them: the acceptance says which, with both numbers.
+TEST(Acceptance, SaysWhetherTheTubeCoversTheValidationRuns) {
+  const std::string covered = TubeCoverageNote(0.002, 0.0015);
+  EXPECT_NE(covered.find("2 mm"), std::string::npos) << covered;
+  EXPECT_NE(covered.find("1.5 mm"), std::string::npos) << covered;
+  EXPECT_NE(covered.find("covers the simulated motions"), std::string::npos) << covered;
+  const std::string short_of = TubeCoverageNote(0.0, 0.021);
+  EXPECT_NE(short_of.find("does NOT cover"), std::string::npos) << short_of;
+  EXPECT_NE(short_of.find("21 mm"), std::string::npos) << short_of;
+
+  DesignProblem p = ReducedDesignProblem();
+  const TrajectoryProfile profile = Profile(p);
+  ThreadPool pool(1);
+  const TrackingObjective validation(p, 0.0, &pool);
+  const ImpedanceSchedule s =
+      ConstantSchedule(0.2 * Matrix3d::Identity(), 40 * Matrix3d::Identity(),
+                       800.0 * Matrix3d::Identity(), 5.0, p.omega_rad_per_s());
+  const Assessment a = Assess(p, s, profile, validation, "constant");
+  ASSERT_FALSE(a.validation.runs.empty());
+  double largest = 0.0;
+  for (const ScenarioRun& r : a.validation.runs) largest = std::max(largest, r.max_error_m);
+  EXPECT_EQ(a.largest_tracking_error_m, largest);
+  EXPECT_EQ(a.tube_radius_m, p.acceptance.certifier.tube_radius_m);
+  EXPECT_EQ(a.tube_covers_validation, a.tube_radius_m >= largest);
+  EXPECT_NE(std::find(a.notes.begin(), a.notes.end(), TubeCoverageNote(a.tube_radius_m, largest)),
+            a.notes.end());
+  for (const ConditionResult& r : a.results) {
+    if (!IsScheduleCondition(r.id)) {
+      EXPECT_EQ(r.method, CheckMethod::kIntervalTube);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace vic::design

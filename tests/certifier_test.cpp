@@ -401,8 +401,10 @@ TEST(Certifier, PaperTable1Verdicts) {
   TrajectoryProfile p;
   ASSERT_TRUE(ComputeTrajectoryProfile(PaperLeg(), CycloidGait(GaitParameters{}),
                                        o.trajectory_step_s, &p, nullptr));
-  const ConditionResult lower = CheckAssumption3(s, p, false, o);
-  const ConditionResult upper = CheckAssumption3(s, p, true, o);
+  CertifierOptions fast = o;
+  fast.certify_trajectory = false;  // the sampled fast mode
+  const ConditionResult lower = CheckAssumption3(s, p, false, fast);
+  const ConditionResult upper = CheckAssumption3(s, p, true, fast);
   EXPECT_EQ(lower.verdict, Verdict::kSampledViolated);
   EXPECT_EQ(lower.method, CheckMethod::kSampled);
   EXPECT_DOUBLE_EQ(lower.horizon_s, 4.0);  // common period of 4 s and 1 s
@@ -411,7 +413,7 @@ TEST(Certifier, PaperTable1Verdicts) {
   EXPECT_EQ(lower.violated_intervals[0].begin_s, 0.0);
   EXPECT_DOUBLE_EQ(lower.violated_intervals[0].end_s, 4.0);
   EXPECT_EQ(upper.verdict, Verdict::kSampledOk);
-  const ConditionResult t1 = CheckTheorem1(0.01 * Matrix3d::Identity(), p, o);
+  const ConditionResult t1 = CheckTheorem1(0.01 * Matrix3d::Identity(), p, fast);
   EXPECT_EQ(t1.verdict, Verdict::kSampledOk);
   EXPECT_EQ(t1.samples, 1001);
   EXPECT_EQ(OverallVerdict({lower, upper, t1}), Verdict::kViolated);
@@ -542,17 +544,20 @@ TEST(SampledChecks, NeverPassWithoutSamplesAndRefuseHorizonsBeyondTheLimit) {
   for (double period : {1e16, 1e19, 1e300}) {
     ImpedanceSchedule s = PaperSchedule();
     s.omega_rad_per_s = 2.0 * M_PI / period;
-    for (bool upper : {false, true}) {
-      try {
-        const ConditionResult r = CheckAssumption3(s, p, upper, CertifierOptions{});
-        EXPECT_FALSE(r.verdict == Verdict::kSampledOk && r.samples == 0)
-            << "period " << period << ": sampled-ok with 0 samples";
-        ADD_FAILURE() << "period " << period << " s: " << VerdictName(r.verdict) << " with "
-                      << r.samples << " samples instead of a refusal";
-      } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find("limit"), std::string::npos) << e.what();
+    for (bool upper : {false, true})
+      for (bool all_t : {false, true}) {
+        CertifierOptions options;
+        options.certify_trajectory = all_t;
+        try {
+          const ConditionResult r = CheckAssumption3(s, p, upper, options);
+          EXPECT_FALSE(r.verdict == Verdict::kSampledOk && r.samples == 0)
+              << "period " << period << ": sampled-ok with 0 samples";
+          ADD_FAILURE() << "period " << period << " s: " << VerdictName(r.verdict) << " with "
+                        << r.samples << " samples instead of a refusal";
+        } catch (const std::invalid_argument& e) {
+          EXPECT_NE(std::string(e.what()).find("limit"), std::string::npos) << e.what();
+        }
       }
-    }
     VerifyOptions v;
     std::string why;
     EXPECT_FALSE(CheckVerifyWork(s, GaitParameters{}, v, &why)) << period;
@@ -561,8 +566,11 @@ TEST(SampledChecks, NeverPassWithoutSamplesAndRefuseHorizonsBeyondTheLimit) {
   }
   CertifierOptions o;
   o.horizon_s = 1e19;
-  EXPECT_THROW(CheckTheorem1(0.01 * Matrix3d::Identity(), p, o), std::invalid_argument);
-  EXPECT_THROW(CheckAssumption3(PaperSchedule(), p, false, o), std::invalid_argument);
+  for (bool all_t : {false, true}) {
+    o.certify_trajectory = all_t;
+    EXPECT_THROW(CheckTheorem1(0.01 * Matrix3d::Identity(), p, o), std::invalid_argument);
+    EXPECT_THROW(CheckAssumption3(PaperSchedule(), p, false, o), std::invalid_argument);
+  }
   VerifyOptions v;
   v.certifier = o;
   std::string why;

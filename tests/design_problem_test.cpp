@@ -108,6 +108,10 @@ TEST(DesignProblem, CountsBeyondTheirLimitsAreRefusedByTheLibraryAndTheReader) {
        [](DesignProblem* p) { p->search.local_evaluations = kMaxLocalEvaluations + 1; }},
       {"search: {}\nacceptance: {max_tightening_rounds: 11}\n", "max_tightening_rounds",
        [](DesignProblem* p) { p->acceptance.max_tightening_rounds = kMaxTighteningRounds + 1; }},
+      {"search: {}\nacceptance: {tube_m: 0.2}\n", "tube_m",
+       [](DesignProblem* p) { p->acceptance.certifier.tube_radius_m = 0.2; }},
+      {"search: {}\nacceptance: {tube_velocity_mps: 11}\n", "tube_velocity_mps",
+       [](DesignProblem* p) { p->acceptance.certifier.tube_velocity_mps = 11.0; }},
       {"search: {}\ndesign_samples: 100001\n", "design_samples",
        [](DesignProblem* p) { p->design_samples = kMaxDesignSamples + 1; }},
   };

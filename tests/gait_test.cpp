@@ -84,6 +84,18 @@ std::vector<double> InteriorTimes(const GaitParameters& p, bool swing) {
   return times;
 }
 
+// The gait's velocity and acceleration at `t` against central differences
+// of its position and velocity, relative to the amplitude `A` (m) and the
+// fastest rate `w` (rad/s) of its laws.
+void ExpectDerivativesMatchCentralDifferences(const CycloidGait& gait, const GaitParameters& p,
+                                              double t, double A, double w) {
+  const GaitSample g = gait.Evaluate(t);
+  const Vector3d v_fd = CentralDifference([&](double s) { return gait.Evaluate(s).position_H; }, t);
+  const Vector3d a_fd = CentralDifference([&](double s) { return gait.Evaluate(s).velocity_H; }, t);
+  EXPECT_LT((g.velocity_H - v_fd).norm(), kFdRelTol * A * w) << Describe(p) << " t = " << t;
+  EXPECT_LT((g.acceleration_H - a_fd).norm(), kFdRelTol * A * w * w) << Describe(p) << " t = " << t;
+}
+
 TEST(CycloidGait, VelocityAndAccelerationMatchFiniteDifferencesInSwing) {
   for (const GaitParameters& p : AllGaits()) {
     const CycloidGait gait(p);
@@ -92,13 +104,7 @@ TEST(CycloidGait, VelocityAndAccelerationMatchFiniteDifferencesInSwing) {
     for (double t : InteriorTimes(p, /*swing=*/true)) {
       const GaitSample g = gait.Evaluate(t);
       ASSERT_TRUE(g.swing) << t;
-      const Vector3d v_fd =
-          CentralDifference([&](double s) { return gait.Evaluate(s).position_H; }, t);
-      const Vector3d a_fd =
-          CentralDifference([&](double s) { return gait.Evaluate(s).velocity_H; }, t);
-      EXPECT_LT((g.velocity_H - v_fd).norm(), kFdRelTol * A * w) << Describe(p) << " t = " << t;
-      EXPECT_LT((g.acceleration_H - a_fd).norm(), kFdRelTol * A * w * w)
-          << Describe(p) << " t = " << t;
+      ExpectDerivativesMatchCentralDifferences(gait, p, t, A, w);
     }
   }
 }
@@ -111,13 +117,7 @@ TEST(CycloidGait, VelocityAndAccelerationMatchFiniteDifferencesInStance) {
     for (double t : InteriorTimes(p, /*swing=*/false)) {
       const GaitSample g = gait.Evaluate(t);
       ASSERT_FALSE(g.swing) << t;
-      const Vector3d v_fd =
-          CentralDifference([&](double s) { return gait.Evaluate(s).position_H; }, t);
-      const Vector3d a_fd =
-          CentralDifference([&](double s) { return gait.Evaluate(s).velocity_H; }, t);
-      EXPECT_LT((g.velocity_H - v_fd).norm(), kFdRelTol * A * w) << Describe(p) << " t = " << t;
-      EXPECT_LT((g.acceleration_H - a_fd).norm(), kFdRelTol * A * w * w)
-          << Describe(p) << " t = " << t;
+      ExpectDerivativesMatchCentralDifferences(gait, p, t, A, w);
       // Stance: the foot on the ground at z_s.
       EXPECT_EQ(g.position_H.z(), p.z_stance_m);
       EXPECT_EQ(g.velocity_H.z(), 0.0);

@@ -12,6 +12,8 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <nlohmann/json.hpp>
+#include <regex>
 #include <string>
 
 #include "synthetic_urdf.h"
@@ -29,6 +31,7 @@
 namespace vic::io {
 namespace {
 
+using vic::testing::ReadText;
 using vic::testing::SyntheticLeg;
 using vic::testing::SyntheticUrdf;
 using vic::testing::TempDir;
@@ -96,12 +99,30 @@ void ExpectSameProblem(const design::DesignProblem& a, const design::DesignProbl
   EXPECT_EQ(a.export_rate_Hz, b.export_rate_Hz);
 }
 
+// Every number of a problem file as a user types it: no "5e+02" for 500,
+// no exponent with a '+' or a leading zero ("1e-05"), none of 4 digits or
+// fewer; the exact reading back is each caller's ExpectSameProblem.
+void ExpectNumbersAsTyped(const std::string& text) {
+  const std::regex number(R"([-+]?[0-9.]+[eE][-+]?[0-9]+)");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), number);
+       it != std::sregex_iterator(); ++it) {
+    const std::string n = it->str();
+    const std::size_t e = n.find_first_of("eE");
+    EXPECT_EQ(n.find('+', 1), std::string::npos) << n;
+    EXPECT_NE(n[e + 1 + (n[e + 1] == '-')], '0') << n;
+    const int exponent = std::stoi(n.substr(e + 1));
+    EXPECT_TRUE(exponent < -4 || exponent >= 16) << n << " is short in plain decimal";
+  }
+}
+
 TEST(DesignProblemToYaml, TheDefaultProblemReadsBackTheSame) {
   TempDir dir("problem_writer");
   const design::DesignProblem p = DefaultDesignProblem();
   WriteText(dir / "leg.yaml", LegToYaml(p.leg));
   const std::string text = DesignProblemToYaml(p, "leg.yaml", {"a comment", ""});
   EXPECT_EQ(text.rfind("# a comment\n#\n", 0), 0u) << text;
+  EXPECT_NE(text.find("\nexport_rate_Hz: 500\n"), std::string::npos) << text;
+  ExpectNumbersAsTyped(text);
   const design::DesignProblem back =
       ReadDesignProblem(YamlNode::LoadString(text, dir / "problem.yaml"));
   ExpectSameProblem(p, back);
@@ -126,6 +147,8 @@ TEST(BuildLegDesignProblem, TakesTheBodyAndLegsFromTheUrdfAndReadsBackItsOwnText
   // The URDF is referred to beside the problem file, and the text is the
   // problem: read again from a file there, it is the same.
   EXPECT_NE(lp.yaml.find("urdf: \"../robot.urdf\""), std::string::npos) << lp.yaml;
+  // Its numbers as a user types them (500, not 5e+02), still exact.
+  ExpectNumbersAsTyped(lp.yaml);
   WriteText(dir / "out/problem.yaml", lp.yaml);
   ExpectSameProblem(lp.problem, LoadDesignProblemYaml(dir / "out/problem.yaml"));
   for (const std::string& d : lp.derivations)
@@ -254,6 +277,19 @@ TEST(DesignCli, ALegProblemIsWrittenAndRunsAgainToTheSameSchedule) {
   const ImpedanceSchedule x = LoadScheduleYaml(dir / "a/schedule.yaml");
   const ImpedanceSchedule y = LoadScheduleYaml(dir / "b/schedule.yaml");
   EXPECT_EQ(ScheduleToYaml(x), ScheduleToYaml(y));
+  // `vic export` of that schedule on that problem records the URDF as
+  // `vic design` does: its path from the certificate's folder and its hash.
+  const auto exported = vic::testing::RunVic(
+      "export a/schedule.yaml --problem a/problem.yaml --out e/gains", dir.str());
+  ASSERT_EQ(exported.exit_code, 0) << exported.out << exported.err;
+  const nlohmann::json design_certificate =
+      nlohmann::json::parse(ReadText(dir / "a/certificate.json"));
+  const nlohmann::json export_certificate =
+      nlohmann::json::parse(ReadText(dir / "e/gains_certificate.json"));
+  EXPECT_EQ(export_certificate["leg_provenance"], design_certificate["leg_provenance"]);
+  EXPECT_EQ(export_certificate["leg_provenance"]["urdf"]["path"], "../robot.urdf");
+  EXPECT_EQ(export_certificate["leg_provenance"]["urdf"]["sha256"],
+            Sha256Hex(ReadText(dir / "robot.urdf")));
   // The certificate re-checks the URDF's SHA-256: a changed file disagrees.
   const auto verified = vic::testing::RunVic("verify --certificate a/certificate.json", dir.str());
   EXPECT_EQ(verified.exit_code, 0) << verified.out << verified.err;

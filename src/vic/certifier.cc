@@ -371,9 +371,13 @@ ConditionResult CheckTheorem1(const Matrix3d& X, const TrajectoryProfile& profil
   const double horizon = Theorem1Horizon(profile.gait_period_s, o);
   const bool covers = horizon >= profile.gait_period_s * (1.0 - kPeriodCoverRelTol);
   const int n = profile.samples();
-  return RunSampled(ConditionId::kT1, horizon, profile.step_s, covers, o.eps, [&](long j, double) {
-    return SmallestEigenvalue(Theorem1Matrix(X, profile.me_rate[static_cast<int>(j % n)])) - o.eps;
-  });
+  ConditionResult r =
+      RunSampled(ConditionId::kT1, horizon, profile.step_s, covers, o.eps, [&](long j, double) {
+        return SmallestEigenvalue(Theorem1Matrix(X, profile.me_rate[static_cast<int>(j % n)])) -
+               o.eps;
+      });
+  r.observer_gain_X = X;
+  return r;
 }
 
 Verdict OverallVerdict(const std::vector<ConditionResult>& results) {

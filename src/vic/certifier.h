@@ -21,10 +21,11 @@
 // worst_margin] holds the true minimum over the horizon (margin_enclosure.h).
 //
 // Assumption 3 and Theorem 1 depend on the leg and gait; by default they are
-// sampled along the desired motion and reported as sampled-ok /
-// sampled-violated with their sample count (a sampled check proves nothing
-// between samples); with CertifierOptions::certify_trajectory they are
-// certified for all t over a tube (trajectory_certifier.h).
+// certified for all t over a tube of motions around the desired one
+// (trajectory_certifier.h). The explicit fast mode
+// (CertifierOptions::certify_trajectory = false) samples them along the
+// desired motion and reports sampled-ok / sampled-violated with the sample
+// count: a sampled check proves nothing between samples.
 //
 // Example (the designer's acceptance test):
 //
@@ -82,7 +83,7 @@ struct TimeInterval {
 };
 
 /// The default tube of CertifierOptions: the desired motion alone (the
-/// interval enclosures are too wide for wider tubes, docs/verify.md).
+/// widest tube a design certifies depends on its margins, docs/verify.md).
 inline constexpr double kDefaultTubeRadius_m = 0.0;
 /// The default velocity allowance of the tube, m/s.
 inline constexpr double kDefaultTubeVelocity_mps = 0.0;
@@ -120,11 +121,10 @@ struct CertifierOptions {
   double trajectory_step_s = 1e-3;
 
   /// Certify Assumption 3 and Theorem 1 for all t over the tube below
-  /// (trajectory_certifier.h) instead of sampling them along the desired
-  /// motion. Off by default: the interval enclosures cost about 1 ms per
-  /// piece of the gait and are too wide beyond a tube of a fraction of a
-  /// millimetre for the default design's 1e-3 kg margin (docs/verify.md).
-  bool certify_trajectory = false;
+  /// (trajectory_certifier.h; the default). false: the explicit fast mode,
+  /// which samples them along the desired motion every trajectory_step_s
+  /// and proves nothing between samples (method kSampled).
+  bool certify_trajectory = true;
 
   /// The tube of motions the certificate of Assumption 3 and Theorem 1
   /// covers (inertia_enclosure.h, Tube): every foot position within
@@ -173,11 +173,14 @@ struct ConditionResult {
   bool enclosure_converged = false;
   /// Evaluations the enclosure's refinement made (its grid included).
   int enclosure_evaluations = 0;
-  /// Interval-tube checks (A3, T1): the tube covered, m and m/s, and how
-  /// many pieces' inertia was enclosed.
+  /// Interval-tube checks (A3, T1): the tube covered, m and m/s, and on how
+  /// many pieces the margin was bounded from an enclosure of the inertia
+  /// (computed, or shared with an earlier check of the same run).
   double tube_radius_m = 0.0;
   double tube_velocity_mps = 0.0;
   int inertia_enclosures = 0;
+  /// T1: the observer gain X checked, s/kg (zero for the other conditions).
+  Matrix3d observer_gain_X = Matrix3d::Zero();
   /// Sampled checks: the lowest sample and its time, s (NaN otherwise).
   double lowest_sample_margin = std::numeric_limits<double>::quiet_NaN();
   double lowest_sample_time_s = std::numeric_limits<double>::quiet_NaN();

@@ -14,7 +14,9 @@
 //     velocity box, in interval arithmetic with a tangent (interval.h),
 //     through the leg's own templated kinematics (leg_dynamics_impl.h), and
 //     M_e = J^-T M J^-1 with J^-1 enclosed by a preconditioned Neumann
-//     series.
+//     series;
+//  4. where the tube is most of the position box, the same on each of its
+//     2 x 2 x 2 parts, joined.
 //
 // Example:
 //
@@ -48,10 +50,17 @@ struct Tube {
 
 /// Entrywise enclosures: |M_e - me_mid| <= me_rad (kg) and |Mdot_e -
 /// rate_mid| <= rate_rad (kg/s), for every t of the piece and every motion
-/// of the tube.
+/// of the tube. And bounds of the extreme eigenvalues that keep the
+/// structure of M_e: lambda_min(M_e) <= lambda_min_hi and lambda_max(M_e) >=
+/// lambda_max_lo (kg) for every such M_e. They bound v^T M_e v / v^T v for v
+/// the eigenvectors of the centre pose's extreme eigenvalues (the desired
+/// motion at the piece's midpoint), by the mean value theorem on the joint
+/// box with the slopes of that scalar form, so they move with the
+/// eigenvalue's own slope, far less than ||dM_e||.
 struct InertiaEnclosure {
   Matrix3d me_mid, me_rad;
   Matrix3d rate_mid, rate_rad;
+  double lambda_min_hi = 0.0, lambda_max_lo = 0.0;
 };
 
 /// |qdd_ed(t)| <= this, per axis, for every t (m/s^2): the cycloid's peak

@@ -63,15 +63,21 @@ inline double Up(double x, int ulps = 1) {
 inline Interval Hull(const Interval& a, const Interval& b) {
   return {std::min(a.lo, b.lo), std::max(a.hi, b.hi)};
 }
+inline bool IsZero(const Interval& a) { return a.lo == 0.0 && a.hi == 0.0; }
 inline Interval operator+(const Interval& a, const Interval& b) {
+  if (IsZero(b)) return a;  // exact
+  if (IsZero(a)) return b;
   return {interval_detail::Down(a.lo + b.lo), interval_detail::Up(a.hi + b.hi)};
 }
 inline Interval operator-(const Interval& a, const Interval& b) {
+  if (IsZero(b)) return a;
   return {interval_detail::Down(a.lo - b.hi), interval_detail::Up(a.hi - b.lo)};
 }
 inline Interval operator-(const Interval& a) { return {-a.hi, -a.lo}; }
 inline Interval operator*(const Interval& a, const Interval& b) {
-  if (a.lo == a.hi && b.lo == b.hi && (a.lo == 0.0 || b.lo == 0.0)) return Interval(0.0);
+  // A point 0 times any interval is exactly 0 (the kinematics' structural
+  // zeros, which would otherwise grow by the outward rounding).
+  if (IsZero(a) || IsZero(b)) return Interval(0.0);
   const double p[4] = {a.lo * b.lo, a.lo * b.hi, a.hi * b.lo, a.hi * b.hi};
   return {interval_detail::Down(*std::min_element(p, p + 4)),
           interval_detail::Up(*std::max_element(p, p + 4))};

@@ -64,9 +64,12 @@ MarginEnclosure EncloseMinimum(
     const double a = t0 + i * h0, b = i + 1 == grid ? t1 : t0 + (i + 1) * h0;
     open.push({a, b, f[i], f[i + 1], piece_bound(a, b, f[i], f[i + 1])});
   }
+  // Relative to the ends' size; an unbounded piece (a bound of -infinity:
+  // the caller could not bound it) sets no scale, it must be split.
   auto tolerance = [&](double upper, double lower) {
-    return std::max(o.relative_tolerance * std::max(std::abs(upper), std::abs(lower)),
-                    4.0 * roundoff);
+    const double scale = std::max(std::isfinite(upper) ? std::abs(upper) : 0.0,
+                                  std::isfinite(lower) ? std::abs(lower) : 0.0);
+    return std::max(o.relative_tolerance * scale, 4.0 * roundoff);
   };
   double lower = kInf;
   while (!open.empty()) {

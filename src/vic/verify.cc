@@ -6,6 +6,7 @@
 #include "vic/check.h"
 #include "vic/format_number.h"
 #include "vic/limits.h"
+#include "vic/trajectory_certifier.h"
 
 namespace vic {
 
@@ -53,9 +54,11 @@ bool CheckVerifyWork(const ImpedanceSchedule& s, const GaitParameters& gait,
     const double n = SampledCheckSamples(c.horizon_s, step);
     if (!limits::CheckCount(
             n, static_cast<double>(limits::kMaxSampledCheckSamples),
-            std::string(c.name) + " sampled over [0, " + FormatNumber(c.horizon_s) + "] s (" +
-                HorizonSource(s, T, o, c.theorem1) + ") every " + FormatNumber(step * 1e3) + " ms",
-            "samples", "a sampled check must evaluate every sample it reports", error)) {
+            std::string(c.name) +
+                (o.certify_trajectory ? " checked over [0, " : " sampled over [0, ") +
+                FormatNumber(c.horizon_s) + "] s (" + HorizonSource(s, T, o, c.theorem1) +
+                ") every " + FormatNumber(step * 1e3) + " ms",
+            "samples", "a check must evaluate every sample it reports", error)) {
       return false;
     }
   }
@@ -89,9 +92,17 @@ VerifyResult VerifySchedule(const ImpedanceSchedule& s, const TrajectoryProfile&
   for (ConditionId id : ScheduleConditions(options.conditions)) {
     add(DecideCondition(s, id, o, options.exact));
   }
-  add(CheckAssumption3(s, profile, false, o));
-  add(CheckAssumption3(s, profile, true, o));
-  for (const Matrix3d& X : observer_gains_X) add(CheckTheorem1(X, profile, o));
+  if (o.certify_trajectory) {
+    // One set of the tube's enclosures for every trajectory check.
+    TubeEnclosures pieces(profile, Tube{o.tube_radius_m, o.tube_velocity_mps});
+    add(CertifyAssumption3(s, profile, false, o, &pieces));
+    add(CertifyAssumption3(s, profile, true, o, &pieces));
+    for (const Matrix3d& X : observer_gains_X) add(CertifyTheorem1(X, profile, o, &pieces));
+  } else {
+    add(CheckAssumption3(s, profile, false, o));
+    add(CheckAssumption3(s, profile, true, o));
+    for (const Matrix3d& X : observer_gains_X) add(CheckTheorem1(X, profile, o));
+  }
   r.overall = OverallVerdict(r.results);
 
   if (options.conditions != ConditionSet::kRederived) r.notes.push_back(C4pTotalDerivativeNote());

@@ -7,10 +7,12 @@
 //     path (exact_certifier.h) where Weyl is inconclusive or where
 //     options.exact.use forces it, so that up to ExactOptions::max_harmonics
 //     every schedule condition ends certified or violated;
-//  2. samples Assumption 3 (both sides) along the desired gait, over the
-//     common period of schedule and gait (or certifies it for all t over a
-//     tube: CertifierOptions::certify_trajectory);
-//  3. samples (or certifies) Theorem 1 for each observer gain X given;
+//  2. certifies Assumption 3 (both sides) for all t over the tube of
+//     options.certifier (trajectory_certifier.h), over the common period of
+//     schedule and gait (the fast mode, certify_trajectory = false, samples
+//     it along the desired gait instead);
+//  3. certifies (or samples) Theorem 1 for each observer gain X given, the
+//     tube's enclosures shared with Assumption 3;
 //  4. collects the notes a reader needs to interpret the verdicts (C4p
 //     cannot hold over a period; a horizon shorter than a period; periods
 //     with no common multiple).
@@ -30,9 +32,9 @@
 //  - The trajectory profile depends on the leg, the gait and the sample step
 //    only: a caller that checks many schedules (the designer) computes it
 //    once and uses the second overload.
-//  - kCertified as the overall verdict still means "sampled ok" for
-//    Assumption 3 and Theorem 1 unless certify_trajectory was set (each
-//    result's method says which).
+//  - In the fast mode (certify_trajectory = false) kCertified as the
+//    overall verdict means "sampled ok" for Assumption 3 and Theorem 1
+//    (each result's method says which).
 
 #include <functional>
 #include <string>

@@ -1,11 +1,12 @@
 #pragma once
 // Acceptance of a designed schedule (docs/theory.md section 10): the verify
-// pipeline of `vic verify` (vic::VerifySchedule, vic/verify.h: each schedule
-// condition certified or refuted for all t, the Weyl path first and the
-// exact path where it is inconclusive; Assumption 3 and Theorem 1 along the
-// gait as the problem's certifier options say), with the problem's eps and
-// trajectory step; then a validation simulation of every design scenario at
-// its own integration step, which must complete within the scenario limits.
+// pipeline of `vic verify` (vic::VerifySchedule, docs/theory.md section 9)
+// for every schedule condition (Weyl's bound between samples with adaptive
+// splitting, and the exact decision where that is inconclusive); Assumption
+// 3 and Theorem 1 certified for all t over the acceptance tube
+// (trajectory_certifier.h); then a validation simulation of every design
+// scenario at its own integration step, which must complete within the
+// scenario limits, and the check whether the tube covers those runs.
 //
 // The same assessment explains why a schedule is rejected: the paper's
 // Table 1 schedule is assessed this way for the report.
@@ -33,7 +34,7 @@ struct Assessment {
   std::optional<ImpedanceSchedule> stance_schedule;
   /// The certifier's results: the problem's schedule conditions (certified
   /// or not, for all t), A3.lower, A3.upper and Theorem 1 for each distinct
-  /// observer gain of the scenarios (sampled).
+  /// observer gain of the scenarios (for all t over the tube).
   std::vector<ConditionResult> results;
   Verdict overall = Verdict::kInconclusive;
   bool certified = false;  ///< overall == kCertified
@@ -44,9 +45,16 @@ struct Assessment {
   bool validation_ok = false;
   /// Why the schedule is not accepted, one reason a line (empty: accepted).
   std::vector<std::string> reasons;
-  /// Remarks that do not reject it: VerifySchedule's notes, and a period
-  /// not locked to the gait.
+  /// Remarks that do not reject it: VerifySchedule's notes, a period not
+  /// locked to the gait, and whether the tube covers the validation runs.
   std::vector<std::string> notes;
+  /// The tube Assumption 3 and Theorem 1 were certified over (m), the
+  /// largest tracking error |e| of the validation runs (m), and whether the
+  /// tube covers them (radius >= that error): the certificate holds for the
+  /// simulated motions only then.
+  double tube_radius_m = 0.0;
+  double largest_tracking_error_m = 0.0;
+  bool tube_covers_validation = false;
 
   bool accepted() const { return certified && validation_ok; }
 };
@@ -72,6 +80,10 @@ Assessment Assess(const DesignProblem& problem, const ImpedanceSchedule& s,
 Assessment AssessSwitched(const DesignProblem& problem, const ImpedanceSchedule& swing,
                           const ImpedanceSchedule& stance, const TrackingObjective& validation,
                           const std::string& label);
+
+/// The sentence that says whether a certificate over a tube of `radius_m`
+/// (m) covers validation runs whose largest tracking error is `error_m` (m).
+std::string TubeCoverageNote(double radius_m, double error_m);
 
 /// One line for a condition result that is not passing: name, formula,
 /// verdict, the lowest sample of a sampled check or the worst margin of a

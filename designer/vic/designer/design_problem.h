@@ -226,7 +226,10 @@ struct SearchOptions {
 /// How a result is accepted (docs/theory.md section 10: certified, then a validation run).
 struct AcceptanceOptions {
   /// The independent certifier's options (eps is the problem's). Its
-  /// initial_intervals is its own grid, finer than the design samples.
+  /// initial_intervals is its own grid, finer than the design samples; its
+  /// tube (acceptance.tube_m, tube_velocity_mps; default 0, 0: the desired
+  /// motion, which any leg's design can be certified on) is the set of
+  /// motions Assumption 3 and Theorem 1 are certified for, all t.
   CertifierOptions certifier;
   /// Certification failures (violations between the design samples) are
   /// answered by doubling the design samples and raising the design margin,
