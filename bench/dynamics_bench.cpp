@@ -6,7 +6,9 @@
 
 namespace {
 
-void DynamicsBenchmark(benchmark::State& state, const vic::LegModel& leg) {
+// `Leg` is a LegModel or a PreparedLeg: EvaluateDynamics takes either.
+template <typename Leg>
+void DynamicsBenchmark(benchmark::State& state, const Leg& leg) {
   vic::Vector3d theta(0.1, 0.6, 1.2), thetad(0.5, -1.0, 2.0);
   vic::DynamicsTerms<double> terms;
   for (auto _ : state) {
@@ -23,6 +25,13 @@ void BM_EvaluateDynamicsGeneralChain(benchmark::State& state) {
   DynamicsBenchmark(state, vic::bench::GeneralChainPaperLeg());
 }
 BENCHMARK(BM_EvaluateDynamicsGeneralChain);
+
+// The same on a PreparedLeg, as one simulation step evaluates it.
+void BM_EvaluateDynamicsGeneralChainPrepared(benchmark::State& state) {
+  const vic::LegModel leg = vic::bench::GeneralChainPaperLeg();
+  DynamicsBenchmark(state, vic::PreparedLeg(leg));
+}
+BENCHMARK(BM_EvaluateDynamicsGeneralChainPrepared);
 
 void BM_CoriolisMatrixChristoffel(benchmark::State& state) {
   const vic::LegModel leg = vic::PaperLeg();

@@ -75,6 +75,35 @@ TYPED_TEST(GeneralChainOnScalar, EqualsPaperFastPathOnThePapersGeometry) {
   }
 }
 
+TYPED_TEST(GeneralChainOnScalar, PreparedLegGivesTheLegsOwnBits) {
+  // The simulation evaluates a PreparedLeg (the leg's constant terms
+  // computed once): every output, value and lanes, must be the very bits of
+  // the evaluation on the leg itself, on both implementations.
+  using T = TypeParam;
+  constexpr int kLanes = ScalarCase<T>::kLanes;
+  for (const LegModel& leg : {GeneralChainLeg(), OffsetFullInertiaLeg()}) {
+    const PreparedLeg prepared(leg);
+    StateSampler sampler(41);
+    for (int n = 0; n < kSamples; ++n) {
+      const State s = sampler.Next();
+      const Vec3<T> q = ScalarCase<T>::Lift(s.theta, &sampler.rng());
+      const Vec3<T> qd = ScalarCase<T>::Lift(s.thetad, &sampler.rng());
+      DynamicsTerms<T> a, b;
+      EvaluateDynamics(leg, q, qd, &a);
+      EvaluateDynamics(prepared, q, qd, &b);
+      for (int part = -1; part < kLanes; ++part) {
+        EXPECT_TRUE(Part(a.M, part) == Part(b.M, part));
+        EXPECT_TRUE(Part(a.coriolis, part) == Part(b.coriolis, part));
+        EXPECT_TRUE(Part(a.gravity, part) == Part(b.gravity, part));
+        EXPECT_TRUE(Part(a.foot_H, part) == Part(b.foot_H, part));
+        EXPECT_TRUE(Part(a.foot_velocity_H, part) == Part(b.foot_velocity_H, part));
+        EXPECT_TRUE(Part(a.J, part) == Part(b.J, part));
+        EXPECT_TRUE(Part(a.Jdot_thetadot, part) == Part(b.Jdot_thetadot, part));
+      }
+    }
+  }
+}
+
 TEST(GeneralChain, ArmatureAddsToTheDiagonalOfMAndToInverseDynamics) {
   LegModel bare = GeneralChainLeg();
   for (JointModel& j : bare.joint) j.armature_kgm2 = 0.0;

@@ -21,51 +21,87 @@
 // adds nothing to C thetad. Vectors go back to C through joint 0's turn.
 // Nothing allocates; every size is fixed.
 
+#include <utility>
+
 #include "vic/leg_dynamics.h"
 
 namespace vic {
 namespace internal {
 
-/// A x for a constant x (the products with x's entries as doubles).
+// The hot path works on plain three-entry structs of its own, every entry a
+// separate scalar: Eigen's two-wide packets on a 3-vector store entries one
+// by one and load them back in pairs, which stalls the processor's store
+// forwarding on every step of a chain of small products.
+
+/// A 3-vector of scalars T (a point, an axis or a velocity, in the frame the
+/// code names).
 template <typename T>
-Vec3<T> TimesConst(const Mat3<T>& A, const Vector3d& x) {
-  return Vec3<T>(A(0, 0) * x[0] + A(0, 1) * x[1] + A(0, 2) * x[2],
-                 A(1, 0) * x[0] + A(1, 1) * x[1] + A(1, 2) * x[2],
-                 A(2, 0) * x[0] + A(2, 1) * x[1] + A(2, 2) * x[2]);
+struct V3 {
+  T x, y, z;
+};
+/// A 3x3 matrix, column-major as Eigen's: m[r + 3 c].
+template <typename T>
+struct M3 {
+  T m[9];
+};
+
+template <typename A, typename B>
+using SumOf = decltype(std::declval<A>() + std::declval<B>());
+template <typename A, typename B>
+using ProductOf = decltype(std::declval<A>() * std::declval<B>());
+
+inline V3<double> AsV3(const Vector3d& v) { return {v[0], v[1], v[2]}; }
+inline M3<double> AsM3(const Matrix3d& A) {
+  M3<double> r;
+  for (int k = 0; k < 9; ++k) r.m[k] = A(k);
+  return r;
+}
+template <typename T>
+Vec3<T> ToEigen(const V3<T>& v) {
+  return Vec3<T>(v.x, v.y, v.z);
 }
 
-/// A^T x for a constant x.
-template <typename T>
-Vec3<T> TransposeTimesConst(const Mat3<T>& A, const Vector3d& x) {
-  return Vec3<T>(A(0, 0) * x[0] + A(1, 0) * x[1] + A(2, 0) * x[2],
-                 A(0, 1) * x[0] + A(1, 1) * x[1] + A(2, 1) * x[2],
-                 A(0, 2) * x[0] + A(1, 2) * x[1] + A(2, 2) * x[2]);
+template <typename A, typename B>
+V3<SumOf<A, B>> operator+(const V3<A>& a, const V3<B>& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
 }
-
-/// A x for a constant matrix A.
-template <typename T>
-Vec3<T> ConstTimes(const Matrix3d& A, const Vec3<T>& x) {
-  return Vec3<T>(A(0, 0) * x[0] + A(0, 1) * x[1] + A(0, 2) * x[2],
-                 A(1, 0) * x[0] + A(1, 1) * x[1] + A(1, 2) * x[2],
-                 A(2, 0) * x[0] + A(2, 1) * x[1] + A(2, 2) * x[2]);
+template <typename A, typename B>
+V3<SumOf<A, B>> operator-(const V3<A>& a, const V3<B>& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
 }
-
-/// a x b and a . b for a constant a.
-template <typename T>
-Vec3<T> ConstCross(const Vector3d& a, const Vec3<T>& b) {
-  return Vec3<T>(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]);
+/// s a for a scalar s.
+template <typename S, typename A>
+V3<ProductOf<S, A>> Scale(const S& s, const V3<A>& a) {
+  return {s * a.x, s * a.y, s * a.z};
 }
-template <typename T>
-T ConstDot(const Vector3d& a, const Vec3<T>& b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+template <typename A, typename B>
+ProductOf<A, B> Dot(const V3<A>& a, const V3<B>& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+template <typename A, typename B>
+V3<ProductOf<A, B>> Cross(const V3<A>& a, const V3<B>& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+/// A x and A^T x.
+template <typename A, typename B>
+V3<ProductOf<A, B>> Apply(const M3<A>& R, const V3<B>& x) {
+  const auto& m = R.m;
+  return {m[0] * x.x + m[3] * x.y + m[6] * x.z, m[1] * x.x + m[4] * x.y + m[7] * x.z,
+          m[2] * x.x + m[5] * x.y + m[8] * x.z};
+}
+template <typename A, typename B>
+V3<ProductOf<A, B>> ApplyTranspose(const M3<A>& R, const V3<B>& x) {
+  const auto& m = R.m;
+  return {m[0] * x.x + m[1] * x.y + m[2] * x.z, m[3] * x.x + m[4] * x.y + m[5] * x.z,
+          m[6] * x.x + m[7] * x.y + m[8] * x.z};
 }
 
 /// Joint i's frame in link i-1's at sin s and cos c of theta_i (ChainShape).
 template <typename T>
-Mat3<T> JointTurn(const ChainShape& ch, int i, const T& s, const T& c) {
-  Mat3<T> R;
+M3<T> JointTurn(const ChainShape& ch, int i, const T& s, const T& c) {
+  M3<T> R;
   for (int k = 0; k < 9; ++k) {
-    R(k) = ch.turn_fixed[i](k) + c * ch.turn_cos[i](k) + s * ch.turn_sin[i](k);
+    R.m[k] = ch.turn_fixed[i](k) + c * ch.turn_cos[i](k) + s * ch.turn_sin[i](k);
   }
   return R;
 }
@@ -74,118 +110,127 @@ Mat3<T> JointTurn(const ChainShape& ch, int i, const T& s, const T& c) {
 /// body turning at w (|w|^2 = ww) with angular acceleration wd:
 /// a0 + wd x r + w x (w x r), the last term as w (w . r) - ww r.
 template <typename T>
-inline Vec3<T> PointAcceleration(const Vec3<T>& a0, const Vec3<T>& w, const T& ww,
-                                 const Vec3<T>& wd, const Vec3<T>& r) {
-  return a0 + wd.cross(r) + w * w.dot(r) - ww * r;
+inline V3<T> PointAcceleration(const V3<T>& a0, const V3<T>& w, const T& ww, const V3<T>& wd,
+                               const V3<T>& r) {
+  return a0 + Cross(wd, r) + Scale(Dot(w, r), w) - Scale(ww, r);
 }
 
+/// The terms below that depend on the leg alone (GeneralChainConstants).
+inline GeneralChainConstants ComputeGeneralChainConstants(const LegModel& leg) {
+  const V3<double> u0 = AsV3(leg.joint[0].axis);
+  const V3<double> v00 = Cross(u0, AsV3(leg.link[0].com_m));
+  const double m0 = leg.link[0].mass_kg;
+  const V3<double> m0_v00 = Scale(m0, v00);
+  const V3<double> u0_u0_p1 = Cross(u0, Cross(u0, AsV3(leg.joint[1].origin_xyz_m)));
+  GeneralChainConstants k;
+  k.m00_link0 = Dot(u0, Apply(AsM3(leg.link[0].inertia_kgm2), u0)) + m0 * Dot(v00, v00);
+  k.m11_link1 =
+      Dot(AsV3(leg.joint[1].axis), Apply(AsM3(leg.link[1].inertia_kgm2), AsV3(leg.joint[1].axis)));
+  k.m22_link2 =
+      Dot(AsV3(leg.joint[2].axis), Apply(AsM3(leg.link[2].inertia_kgm2), AsV3(leg.joint[2].axis)));
+  k.m0_v00 = Vector3d(m0_v00.x, m0_v00.y, m0_v00.z);
+  k.u0_u0_p1 = Vector3d(u0_u0_p1.x, u0_u0_p1.y, u0_u0_p1.z);
+  return k;
+}
+
+/// `k` is ComputeGeneralChainConstants(leg).
 template <typename T>
-void EvaluateGeneralDynamics(const LegModel& leg, const T sn[3], const T cs[3],
-                             const Vec3<T>& thetad, DynamicsTerms<T>* out) {
+void EvaluateGeneralDynamics(const LegModel& leg, const GeneralChainConstants& k, const T sn[3],
+                             const T cs[3], const Vec3<T>& thetad, DynamicsTerms<T>* out) {
   const ChainShape& ch = leg.chain;
-  const LinkInertia& L0 = leg.link[0];
   const LinkInertia& L1 = leg.link[1];
   const LinkInertia& L2 = leg.link[2];
-  const Vector3d& u0 = leg.joint[0].axis;
-  const Vector3d& u1 = leg.joint[1].axis;
-  const Vector3d& u2 = leg.joint[2].axis;
-  const Vector3d& a1 = ch.axis_in_parent[1];  // joint 1's axis in P
-  const Vector3d& p1 = leg.joint[1].origin_xyz_m;
-  const Mat3<T> R0 = JointTurn(ch, 0, sn[0], cs[0]);  // P in C
-  const Mat3<T> Q1 = JointTurn(ch, 1, sn[1], cs[1]);  // link 1 in P
-  const Mat3<T> E2 = JointTurn(ch, 2, sn[2], cs[2]);  // link 2 in link 1
+  const V3<double> u0 = AsV3(leg.joint[0].axis);
+  const V3<double> u1 = AsV3(leg.joint[1].axis);
+  const V3<double> u2 = AsV3(leg.joint[2].axis);
+  const V3<double> a1 = AsV3(ch.axis_in_parent[1]);  // joint 1's axis in P
+  const V3<double> p1 = AsV3(leg.joint[1].origin_xyz_m);
+  const M3<double> I1 = AsM3(L1.inertia_kgm2), I2 = AsM3(L2.inertia_kgm2);
+  const M3<T> R0 = JointTurn(ch, 0, sn[0], cs[0]);  // P in C
+  const M3<T> Q1 = JointTurn(ch, 1, sn[1], cs[1]);  // link 1 in P
+  const M3<T> E2 = JointTurn(ch, 2, sn[2], cs[2]);  // link 2 in link 1
 
   // The joint axes in the frames of links 1 and 2 (b_ki above; b_kk = u_k).
-  const Vec3<T> b10 = TransposeTimesConst(Q1, u0);
-  const Vec3<T> b20 = E2.transpose() * b10;
-  const Vec3<T> b21 = TransposeTimesConst(E2, u1);
+  const V3<T> b10 = ApplyTranspose(Q1, u0);
+  const V3<T> b20 = ApplyTranspose(E2, b10);
+  const V3<T> b21 = ApplyTranspose(E2, u1);
   // Geometry in P: joint 2's axis and origin, centres of mass, foot.
-  const Vec3<T> a2 = TimesConst(Q1, ch.axis_in_parent[2]);
-  const Vec3<T> d12 = TimesConst(Q1, leg.joint[2].origin_xyz_m);  // o2 - o1
-  const Vec3<T> r1 = TimesConst(Q1, L1.com_m);                    // c1 - o1
-  const Vec3<T> r2 = Q1 * TimesConst(E2, L2.com_m);               // c2 - o2
-  const Vec3<T> rf = Q1 * TimesConst(E2, leg.foot_m);             // foot - o2
-  const Vec3<T> d2 = d12 + r2;                                    // c2 - o1
-  const Vec3<T> o2 = d12 + p1;
-  const Vec3<T> foot = o2 + rf;
+  const V3<T> a2 = Apply(Q1, AsV3(ch.axis_in_parent[2]));
+  const V3<T> d12 = Apply(Q1, AsV3(leg.joint[2].origin_xyz_m));  // o2 - o1
+  const V3<T> r1 = Apply(Q1, AsV3(L1.com_m));                    // c1 - o1
+  const V3<T> r2 = Apply(Q1, Apply(E2, AsV3(L2.com_m)));         // c2 - o2
+  const V3<T> rf = Apply(Q1, Apply(E2, AsV3(leg.foot_m)));       // foot - o2
+  const V3<T> d2 = d12 + r2;                                     // c2 - o1
+  const V3<T> o2 = d12 + p1;
+  const V3<T> foot = o2 + rf;
 
   // Centre-of-mass Jacobian columns v_kj (link 0's is constant).
-  const Vector3d v00 = u0.cross(L0.com_m);
-  const Vec3<T> v10 = ConstCross(u0, Vec3<T>(r1 + p1));
-  const Vec3<T> v11 = ConstCross(a1, r1);
-  const Vec3<T> v20 = ConstCross(u0, Vec3<T>(d2 + p1));
-  const Vec3<T> v21 = ConstCross(a1, d2);
-  const Vec3<T> v22 = a2.cross(r2);
-  const double m0 = L0.mass_kg, m1 = L1.mass_kg, m2 = L2.mass_kg;
+  const V3<T> v10 = Cross(u0, r1 + p1);
+  const V3<T> v11 = Cross(a1, r1);
+  const V3<T> v20 = Cross(u0, d2 + p1);
+  const V3<T> v21 = Cross(a1, d2);
+  const V3<T> v22 = Cross(a2, r2);
+  const double m1 = L1.mass_kg, m2 = L2.mass_kg;
 
   // M: rotational terms in the links' frames, then translational ones.
-  const Vec3<T> g10 = ConstTimes(L1.inertia_kgm2, b10);
-  const Vector3d g11 = L1.inertia_kgm2 * u1;
-  const Vec3<T> g20 = ConstTimes(L2.inertia_kgm2, b20);
-  const Vec3<T> g21 = ConstTimes(L2.inertia_kgm2, b21);
-  const Vector3d g22 = L2.inertia_kgm2 * u2;
-  const double m00_link0 = u0.dot(L0.inertia_kgm2 * u0) + m0 * v00.squaredNorm();
-  Mat3<T>& M = out->M;
-  M(0, 0) = m00_link0 + b10.dot(g10) + b20.dot(g20) + m1 * v10.squaredNorm() +
-            m2 * v20.squaredNorm() + leg.joint[0].armature_kgm2;
-  M(0, 1) = ConstDot(u1, g10) + b21.dot(g20) + m1 * v10.dot(v11) + m2 * v20.dot(v21);
-  M(0, 2) = ConstDot(u2, g20) + m2 * v20.dot(v22);
-  M(1, 1) = u1.dot(g11) + b21.dot(g21) + m1 * v11.squaredNorm() + m2 * v21.squaredNorm() +
-            leg.joint[1].armature_kgm2;
-  M(1, 2) = ConstDot(u2, g21) + m2 * v21.dot(v22);
-  M(2, 2) = u2.dot(g22) + m2 * v22.squaredNorm() + leg.joint[2].armature_kgm2;
-  M(1, 0) = M(0, 1);
-  M(2, 0) = M(0, 2);
-  M(2, 1) = M(1, 2);
+  const V3<T> g10 = Apply(I1, b10);
+  const V3<T> g20 = Apply(I2, b20);
+  const V3<T> g21 = Apply(I2, b21);
+  const T M00 = k.m00_link0 + Dot(b10, g10) + Dot(b20, g20) + m1 * Dot(v10, v10) +
+                m2 * Dot(v20, v20) + leg.joint[0].armature_kgm2;
+  const T M01 = Dot(u1, g10) + Dot(b21, g20) + m1 * Dot(v10, v11) + m2 * Dot(v20, v21);
+  const T M02 = Dot(u2, g20) + m2 * Dot(v20, v22);
+  const T M11 = k.m11_link1 + Dot(b21, g21) + m1 * Dot(v11, v11) + m2 * Dot(v21, v21) +
+                leg.joint[1].armature_kgm2;
+  const T M12 = Dot(u2, g21) + m2 * Dot(v21, v22);
+  const T M22 = k.m22_link2 + m2 * Dot(v22, v22) + leg.joint[2].armature_kgm2;
 
   // G: z of frame C in P is R0's last row.
-  const Vec3<T> z = R0.row(2).transpose();
-  const Vec3<T> m_v2 = m2 * v20;
-  out->gravity =
-      kGravity_m_per_s2 * Vec3<T>(z.dot(Vec3<T>(m0 * v00.template cast<T>() + m1 * v10 + m_v2)),
-                                  z.dot(Vec3<T>(m1 * v11 + m2 * v21)), m2 * z.dot(v22));
+  const V3<T> z{R0.m[2], R0.m[5], R0.m[8]};
+  const V3<T> G =
+      Scale(kGravity_m_per_s2, V3<T>{Dot(z, AsV3(k.m0_v00) + Scale(m1, v10) + Scale(m2, v20)),
+                                     Dot(z, Scale(m1, v11) + Scale(m2, v21)), m2 * Dot(z, v22)});
 
   // Newton-Euler outward pass in P (thetadd = 0): links 1 and 2.
   const T& q0 = thetad[0];
   const T& q1 = thetad[1];
   const T& q2 = thetad[2];
-  const Vec3<T> w0 = u0.template cast<T>() * q0;
-  const Vec3<T> w1 = w0 + a1.template cast<T>() * q1;
-  const Vec3<T> w2 = w1 + a2 * q2;
-  const Vec3<T> wd1 = q1 * w0.cross(a1.template cast<T>());
-  const Vec3<T> wd2 = wd1 + q2 * w1.cross(a2);
-  const Vector3d u0_u0_p1 = u0.cross(u0.cross(p1));  // joint 1's origin turns about u0
-  const T q00 = q0 * q0;
-  const Vec3<T> ao1(q00 * u0_u0_p1[0], q00 * u0_u0_p1[1], q00 * u0_u0_p1[2]);
-  const T ww1 = w1.squaredNorm(), ww2 = w2.squaredNorm();
-  const Vec3<T> ao2 = PointAcceleration(ao1, w1, ww1, wd1, d12);
-  const Vec3<T> F1 = m1 * PointAcceleration(ao1, w1, ww1, wd1, r1);
-  const Vec3<T> F2 = m2 * PointAcceleration(ao2, w2, ww2, wd2, r2);
-  const Vec3<T> a_foot = PointAcceleration(ao2, w2, ww2, wd2, rf);
+  const V3<T> w0 = Scale(q0, u0);
+  const V3<T> w1 = w0 + Scale(q1, a1);
+  const V3<T> w2 = w1 + Scale(q2, a2);
+  const V3<T> wd1 = Scale(q1, Cross(w0, a1));
+  const V3<T> wd2 = wd1 + Scale(q2, Cross(w1, a2));
+  const V3<T> ao1 = Scale(q0 * q0, AsV3(k.u0_u0_p1));  // joint 1's origin turns about u0
+  const T ww1 = Dot(w1, w1), ww2 = Dot(w2, w2);
+  const V3<T> ao2 = PointAcceleration(ao1, w1, ww1, wd1, d12);
+  const V3<T> F1 = Scale(m1, PointAcceleration(ao1, w1, ww1, wd1, r1));
+  const V3<T> F2 = Scale(m2, PointAcceleration(ao2, w2, ww2, wd2, r2));
+  const V3<T> a_foot = PointAcceleration(ao2, w2, ww2, wd2, rf);
   // Angular velocity and acceleration in the links' own frames.
   const T q01 = q0 * q1;
-  const Vec3<T> w1L = b10 * q0 + u1.template cast<T>() * q1;
-  const Vec3<T> wd1L = q01 * b10.cross(u1.template cast<T>());
-  const Vec3<T> w12L = b20 * q0 + b21 * q1;  // w1 in link 2's frame
-  const Vec3<T> w2L = w12L + u2.template cast<T>() * q2;
-  const Vec3<T> wd2L = q01 * b20.cross(b21) + q2 * w12L.cross(u2.template cast<T>());
-  const Vec3<T> N1 =
-      ConstTimes(L1.inertia_kgm2, wd1L) + w1L.cross(ConstTimes(L1.inertia_kgm2, w1L));
-  const Vec3<T> N2 =
-      ConstTimes(L2.inertia_kgm2, wd2L) + w2L.cross(ConstTimes(L2.inertia_kgm2, w2L));
-  out->coriolis = Vec3<T>(b10.dot(N1) + b20.dot(N2) + v10.dot(F1) + v20.dot(F2),
-                          ConstDot(u1, N1) + b21.dot(N2) + v11.dot(F1) + v21.dot(F2),
-                          ConstDot(u2, N2) + v22.dot(F2));
+  const V3<T> w1L = Scale(q0, b10) + Scale(q1, u1);
+  const V3<T> wd1L = Scale(q01, Cross(b10, u1));
+  const V3<T> w12L = Scale(q0, b20) + Scale(q1, b21);  // w1 in link 2's frame
+  const V3<T> w2L = w12L + Scale(q2, u2);
+  const V3<T> wd2L = Scale(q01, Cross(b20, b21)) + Scale(q2, Cross(w12L, u2));
+  const V3<T> N1 = Apply(I1, wd1L) + Cross(w1L, Apply(I1, w1L));
+  const V3<T> N2 = Apply(I2, wd2L) + Cross(w2L, Apply(I2, w2L));
+  const V3<T> Cqd{Dot(b10, N1) + Dot(b20, N2) + Dot(v10, F1) + Dot(v20, F2),
+                  Dot(u1, N1) + Dot(b21, N2) + Dot(v11, F1) + Dot(v21, F2),
+                  Dot(u2, N2) + Dot(v22, F2)};
 
-  // Foot, J and Jdot thetad, back in frame C.
-  Mat3<T> J_P;
-  J_P.col(0) = ConstCross(u0, foot);
-  J_P.col(1) = ConstCross(a1, Vec3<T>(foot - p1.template cast<T>()));
-  J_P.col(2) = a2.cross(rf);
-  out->foot_H = R0 * foot;
-  out->J = R0 * J_P;
-  out->Jdot_thetadot = R0 * a_foot;
-  out->foot_velocity_H = out->J * thetad;
+  // Foot, J, Jdot thetad and the foot's velocity, back in frame C.
+  const V3<T> J0 = Apply(R0, Cross(u0, foot));
+  const V3<T> J1 = Apply(R0, Cross(a1, foot - p1));
+  const V3<T> J2 = Apply(R0, Cross(a2, rf));
+  const V3<T> foot_velocity = Scale(q0, J0) + Scale(q1, J1) + Scale(q2, J2);
+  out->M << M00, M01, M02, M01, M11, M12, M02, M12, M22;
+  out->coriolis = ToEigen(Cqd);
+  out->gravity = ToEigen(G);
+  out->foot_H = ToEigen(Apply(R0, foot));
+  out->J << J0.x, J1.x, J2.x, J0.y, J1.y, J2.y, J0.z, J1.z, J2.z;
+  out->Jdot_thetadot = ToEigen(Apply(R0, a_foot));
+  out->foot_velocity_H = ToEigen(foot_velocity);
 }
 
 }  // namespace internal

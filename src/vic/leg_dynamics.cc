@@ -21,6 +21,8 @@ namespace vic {
   template Vec3<T> GravityTorque<T>(const LegModel&, const Vec3<T>&);                   \
   template void EvaluateDynamics<T>(const LegModel&, const Vec3<T>&, const Vec3<T>&,    \
                                     DynamicsTerms<T>*);                                 \
+  template void EvaluateDynamics<T>(const PreparedLeg&, const Vec3<T>&, const Vec3<T>&, \
+                                    DynamicsTerms<T>*);                                 \
   template Vec3<T> InverseDynamics<T>(const LegModel&, const Vec3<T>&, const Vec3<T>&,  \
                                       const Vec3<T>&);                                  \
   template T PotentialEnergy<T>(const LegModel&, const Vec3<T>&);                       \
@@ -29,6 +31,9 @@ namespace vic {
 VIC_INSTANTIATE_LEG_DYNAMICS(double)
 using Jet3 = ceres::Jet<double, 3>;
 VIC_INSTANTIATE_LEG_DYNAMICS(Jet3)
+
+PreparedLeg::PreparedLeg(const LegModel& leg)
+    : leg_(&leg), constants_(internal::ComputeGeneralChainConstants(leg)) {}
 
 bool OperationalSpace(const LegModel& leg, const Vector3d& theta, const Vector3d& thetad,
                       OperationalSpaceTerms* out, std::string* error) {

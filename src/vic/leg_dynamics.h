@@ -32,6 +32,32 @@ struct DynamicsTerms {
   Vec3<T> Jdot_thetadot;    ///< Jdot thetad, the foot's velocity-product acceleration, m/s^2
 };
 
+namespace internal {
+/// The terms of the general chain's dynamics that depend on the leg alone
+/// (general_chain_dynamics_impl.h): link 0's share of M_00 (kg m^2), the
+/// links' own-axis inertias u1 . I1 u1 and u2 . I2 u2 (kg m^2), m0 v00
+/// (kg m) and u0 x (u0 x p1) (m).
+struct GeneralChainConstants {
+  double m00_link0 = 0.0, m11_link1 = 0.0, m22_link2 = 0.0;
+  Vector3d m0_v00 = Vector3d::Zero(), u0_u0_p1 = Vector3d::Zero();
+};
+}  // namespace internal
+
+/// A leg ready for many dynamics evaluations (one simulation): the terms
+/// that depend on the leg alone, computed once. Refers to `leg`, which must
+/// outlive it unchanged. EvaluateDynamics on it gives the same bits as on
+/// the leg itself.
+class PreparedLeg {
+ public:
+  explicit PreparedLeg(const LegModel& leg);
+  const LegModel& leg() const { return *leg_; }
+  const internal::GeneralChainConstants& constants() const { return constants_; }
+
+ private:
+  const LegModel* leg_;
+  internal::GeneralChainConstants constants_;
+};
+
 /// Foot position q_e(theta) in m, frame H (docs/theory.md section 1).
 template <typename T>
 Vec3<T> ForwardKinematics(const LegModel& leg, const Vec3<T>& theta);
@@ -56,6 +82,11 @@ Vec3<T> GravityTorque(const LegModel& leg, const Vec3<T>& theta);
 /// Newton-Euler for C thetad in frame H). The hot path of every simulation.
 template <typename T>
 void EvaluateDynamics(const LegModel& leg, const Vec3<T>& theta, const Vec3<T>& thetad,
+                      DynamicsTerms<T>* out);
+
+/// The same on a prepared leg (the simulation's hot path).
+template <typename T>
+void EvaluateDynamics(const PreparedLeg& leg, const Vec3<T>& theta, const Vec3<T>& thetad,
                       DynamicsTerms<T>* out);
 
 /// Inverse dynamics tau = M thetadd + C thetad + G (recursive Newton-Euler).

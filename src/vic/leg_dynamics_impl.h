@@ -283,7 +283,8 @@ void EvaluateDynamics(const LegModel& leg, const Vec3<T>& theta, const Vec3<T>& 
   T sn[3], cs[3];
   internal::SinCosOf(theta, sn, cs);
   if (!leg.chain.paper) {
-    internal::EvaluateGeneralDynamics(leg, sn, cs, thetad, out);
+    internal::EvaluateGeneralDynamics(leg, internal::ComputeGeneralChainConstants(leg), sn, cs,
+                                      thetad, out);
     return;
   }
   // The hot path, written out by hand (the generic functions above are its
@@ -419,6 +420,19 @@ void EvaluateDynamics(const LegModel& leg, const Vec3<T>& theta, const Vec3<T>& 
   out->J.col(2) = to_H(d3f[2], zero, -d3f[0]);
   out->Jdot_thetadot = to_H(a_foot[0], a_foot[1], a_foot[2]);
   out->foot_velocity_H = out->J * thetad;
+}
+
+template <typename T>
+void EvaluateDynamics(const PreparedLeg& prepared, const Vec3<T>& theta, const Vec3<T>& thetad,
+                      DynamicsTerms<T>* out) {
+  const LegModel& leg = prepared.leg();
+  if (leg.chain.paper) {
+    EvaluateDynamics(leg, theta, thetad, out);
+    return;
+  }
+  T sn[3], cs[3];
+  internal::SinCosOf(theta, sn, cs);
+  internal::EvaluateGeneralDynamics(leg, prepared.constants(), sn, cs, thetad, out);
 }
 
 template <typename T>

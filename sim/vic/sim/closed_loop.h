@@ -224,7 +224,7 @@ class ClosedLoop {
   void Derivative(const StageInputs<T>& in, const State<T>& x, State<T>* xdot,
                   StageOutputs<T>* out) const {
     FactoredModel<T>& plant = out->plant;
-    EvaluateDynamics(s_.plant, x.theta, x.thetad, &plant.terms);
+    EvaluateDynamics(plant_leg_, x.theta, x.thetad, &plant.terms);
     plant.FactorM();
     out->desired = in.desired;
     out->force = ContactForce(in.t_phase, in.swing, plant.terms);
@@ -232,7 +232,7 @@ class ClosedLoop {
       FactoredModel<T>* model = &plant;
       FactoredModel<T> own;
       if (!s_.controller.share_plant_model || noise_) {
-        EvaluateDynamics(s_.controller_model, Vec3<T>(x.theta + noise_theta_.template cast<T>()),
+        EvaluateDynamics(controller_leg_, Vec3<T>(x.theta + noise_theta_.template cast<T>()),
                          Vec3<T>(x.thetad + noise_thetad_.template cast<T>()), &own.terms);
         model = &own;
       }
@@ -326,7 +326,7 @@ class ClosedLoop {
   template <typename U>
   FactoredModel<U> MeasuredModel(const Vec3<U>& theta, const Vec3<U>& thetad) const {
     FactoredModel<U> model;
-    EvaluateDynamics(s_.controller_model, Vec3<U>(theta + noise_theta_.template cast<U>()),
+    EvaluateDynamics(controller_leg_, Vec3<U>(theta + noise_theta_.template cast<U>()),
                      Vec3<U>(thetad + noise_thetad_.template cast<U>()), &model.terms);
     model.Factor();
     return model;
@@ -339,7 +339,7 @@ class ClosedLoop {
   Vec3<U> FeedbackForce(double t, const Vec3<U>& theta, const Vec3<U>& thetad) const {
     if (s_.controller.force_feedback != ForceFeedback::kExact) return Vec3<U>::Zero();
     DynamicsTerms<U> plant;
-    EvaluateDynamics(s_.plant, theta, thetad, &plant);
+    EvaluateDynamics(plant_leg_, theta, thetad, &plant);
     return ContactForce(t + 0.5 * s_.integration.dt_s, plant);
   }
 
@@ -405,6 +405,7 @@ class ClosedLoop {
   const ImpedanceScheduleT<T>& schedule_;
   const ImpedanceScheduleT<T>* stance_schedule_;
   CycloidGait gait_;
+  PreparedLeg plant_leg_{s_.plant}, controller_leg_{s_.controller_model};  // (s_ comes first)
   DisturbanceObserver<T> observer_;
   bool continuous_;
   bool noise_;
