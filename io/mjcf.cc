@@ -68,12 +68,6 @@ std::string Quat(const Eigen::Quaterniond& q) {
   return N(q.w()) + " " + N(q.x()) + " " + N(q.y()) + " " + N(q.z());
 }
 
-// MuJoCo refuses a moving body with a principal moment of inertia below
-// mjMINVAL = 1e-15 kg m^2; a slender rod has 0 about its own axis. Moments
-// below this floor are written as the floor: a change of M far below the
-// plant check's 1e-8 (M's entries are 1e-4 kg m^2 and more).
-constexpr double kMinPrincipalMoment_kgm2 = 1e-14;
-
 // The inertia tensor as MuJoCo stores it: principal moments (kg m^2) and
 // the rotation of the principal axes in the link frame. A diagonal tensor
 // keeps the link's axes (no round-off).
@@ -94,7 +88,7 @@ PrincipalInertia PrincipalOf(const Matrix3d& I) {
     p.moments = eig.eigenvalues();
     p.frame = Eigen::Quaterniond(axes).normalized();
   }
-  for (int k = 0; k < 3; ++k) p.moments[k] = std::max(p.moments[k], kMinPrincipalMoment_kgm2);
+  for (int k = 0; k < 3; ++k) p.moments[k] = std::max(p.moments[k], kMujocoMinPrincipalMoment_kgm2);
   return p;
 }
 

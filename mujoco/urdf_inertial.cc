@@ -8,6 +8,7 @@
 #include <cstdlib>
 
 #include "vic/io/input_error.h"
+#include "vic/io/mjcf.h"
 
 namespace vic::mujoco {
 namespace {
@@ -163,19 +164,27 @@ std::string Format(const double* v, int n) {
   return out;
 }
 
+bool IsDiagonal(const Matrix3d& I) { return I(0, 1) == 0.0 && I(0, 2) == 0.0 && I(1, 2) == 0.0; }
+
 // The element rewritten in principal axes (see the header).
 std::string InPrincipalAxes(const std::string& urdf, const InertialElement& e) {
   const Matrix3d& I = e.value.inertia_kgm2;
-  Eigen::SelfAdjointEigenSolver<Matrix3d> eig(I);
-  Matrix3d V = eig.eigenvectors();
-  for (int c = 0; c < 3; ++c) {
-    Eigen::Index k = 0;
-    V.col(c).cwiseAbs().maxCoeff(&k);
-    if (V(k, c) < 0.0) V.col(c) = -V.col(c);
+  Matrix3d V = Matrix3d::Identity();
+  Vector3d d = I.diagonal();
+  if (!IsDiagonal(I)) {
+    Eigen::SelfAdjointEigenSolver<Matrix3d> eig(I);
+    V = eig.eigenvectors();
+    for (int c = 0; c < 3; ++c) {
+      Eigen::Index k = 0;
+      V.col(c).cwiseAbs().maxCoeff(&k);
+      if (V(k, c) < 0.0) V.col(c) = -V.col(c);
+    }
+    if (V.determinant() < 0.0) V.col(2) = -V.col(2);
+    d = eig.eigenvalues();
   }
-  if (V.determinant() < 0.0) V.col(2) = -V.col(2);
-  const Vector3d rpy = Rpy(Rotation(e.value.rpy_rad) * V);
-  const Vector3d d = eig.eigenvalues();
+  // A slender rod's 0 about its own axis is given as MuJoCo's floor (io/mjcf.h).
+  d = d.cwiseMax(io::kMujocoMinPrincipalMoment_kgm2);
+  const Vector3d rpy = IsDiagonal(I) ? e.value.rpy_rad : Rpy(Rotation(e.value.rpy_rad) * V);
   const std::string origin = "<origin xyz=\"" + Format(e.value.xyz_m.data(), 3) + "\" rpy=\"" +
                              Format(rpy.data(), 3) + "\"/>";
   const std::string inertia = "<inertia ixx=\"" + Format(&d[0], 1) + "\" iyy=\"" +
@@ -225,7 +234,8 @@ std::string UrdfInPrincipalAxes(const std::string& urdf, const std::string& sour
   size_t at = 0;
   for (const InertialElement& e : Elements(urdf, source)) {
     const Matrix3d& I = e.value.inertia_kgm2;
-    if (I(0, 1) == 0.0 && I(0, 2) == 0.0 && I(1, 2) == 0.0) continue;  // principal already
+    // Principal already, and every moment one MuJoCo takes: nothing to rewrite.
+    if (IsDiagonal(I) && I.diagonal().minCoeff() >= io::kMujocoMinPrincipalMoment_kgm2) continue;
     out += urdf.substr(at, e.begin - at);
     out += InPrincipalAxes(urdf, e);
     at = e.end;

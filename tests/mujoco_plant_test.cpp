@@ -2,7 +2,8 @@
 // as MJCF and compiled by MuJoCo, has the same M, C thetad + G, foot and
 // foot Jacobian as ours at 200 random states, to 1e-8 relative; so have
 // Unitree's Go1 FR and FL legs read from its URDF by MuJoCo, with the
-// URDF's inertials put in principal axes first (urdf_inertial.h).
+// URDF's inertials put in principal axes first (urdf_inertial.h), and the
+// paper's leg as data/robots/paper/paper_leg.urdf.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
@@ -217,6 +218,21 @@ TEST(MujocoPlant, Go1UrdfLegAgreesWithMujocosReadingOfTheUrdfFL) {
   ExpectAgreement(CompareGo1Leg(leg, "FL", Matrix3d::Identity(), Vector3d::Ones(), 5));
   const LegModel as_fr = io::LoadLegYaml(std::string(VIC_SOURCE_DIR) + "/data/go1_leg.yaml");
   EXPECT_GT(CompareGo1Leg(as_fr, "FL", Matrix3d::Identity(), Vector3d::Ones(), 5).worst(), 1e-5);
+}
+
+// data/robots/paper/paper_leg.urdf read by MuJoCo is the library's paper
+// leg (not our reading of the file: PaperLeg() itself); the calf's foot
+// point 0.382 m along -z.
+TEST(MujocoPlant, PaperLegUrdfAgreesWithMujocosReadingOfIt) {
+  const mujoco::MujocoModel robot =
+      mujoco::LoadUrdf(std::string(VIC_SOURCE_DIR) + "/data/robots/paper/paper_leg.urdf");
+  const mujoco::ChainInModel chain =
+      mujoco::FindChain(robot.model(), "paper_leg.urdf", {"hip_roll", "hip_pitch", "knee"}, "calf",
+                        Vector3d(0.0, 0.0, -0.382));
+  mujoco::StateSampling sampling;
+  sampling.states = 200;
+  sampling.seed = 6;
+  ExpectAgreement(mujoco::ComparePlant(PaperLeg(), robot.model(), robot.data(), chain, sampling));
 }
 
 // Relative round-off of the path an inertia tensor takes through the

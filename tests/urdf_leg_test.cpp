@@ -90,6 +90,41 @@ TEST(UrdfLeg, Go1FrontRightIsTheHandMadeLegUnderTheMirror) {
   }
 }
 
+// data/robots/paper/paper_leg.urdf is the paper's Table 1 leg: read from
+// the URDF it is the library's PaperLeg() entry by entry (the slender-rod
+// inertias are printed to 17 digits, so they read back to the last bit),
+// its chain is the paper's shape (the fast path), and its joints are
+// unlimited, as the paper's are.
+TEST(UrdfLeg, PaperLegUrdfIsTheLibrarysPaperLeg) {
+  UrdfLegReport report;
+  const LegModel urdf = LoadUrdfLeg(
+      std::string(VIC_SOURCE_DIR) + "/data/robots/paper/paper_leg.urdf", Foot("foot"), &report);
+  const LegModel paper = PaperLeg();
+  EXPECT_TRUE(urdf.chain.paper);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(urdf.joint[i].name, paper.joint[i].name) << "joint " << i + 1;
+    EXPECT_EQ(urdf.joint[i].axis, paper.joint[i].axis) << "joint " << i + 1;
+    EXPECT_EQ(urdf.joint[i].origin_xyz_m, paper.joint[i].origin_xyz_m) << "joint " << i + 1;
+    EXPECT_EQ(urdf.chain.segment_length_m[i], paper.chain.segment_length_m[i]) << "link " << i;
+    EXPECT_EQ(urdf.link[i].mass_kg, paper.link[i].mass_kg) << "link " << i;
+    EXPECT_EQ(urdf.link[i].com_m, paper.link[i].com_m) << "link " << i;
+    EXPECT_LE(RelativeError(urdf.link[i].inertia_kgm2, paper.link[i].inertia_kgm2), 1e-15)
+        << "link " << i;
+    EXPECT_FALSE(std::isfinite(urdf.torque_limit_Nm[i])) << "joint " << i + 1;
+  }
+  EXPECT_EQ(urdf.foot_m, paper.foot_m);
+  std::mt19937 rng(11);
+  for (int n = 0; n < kSamples; ++n) {
+    const Vector3d theta = RandomTheta(&rng);
+    EXPECT_LE(RelativeError(JointInertia(urdf, theta), JointInertia(paper, theta)), kSameRelTol)
+        << theta.transpose();
+    const Vector3d G = GravityTorque(urdf, theta), G_paper = GravityTorque(paper, theta);
+    EXPECT_LE((G - G_paper).norm(), kSameRelTol * G_paper.norm()) << theta.transpose();
+    EXPECT_LE((ForwardKinematics(urdf, theta) - ForwardKinematics(paper, theta)).norm(),
+              kSameRelTol);
+  }
+}
+
 TEST(UrdfLeg, Go1ReportNamesTheChainAndTheMergedBodies) {
   UrdfLegReport report;
   const LegModel leg = LoadUrdfLeg(kGo1, Foot("FR_foot"), &report);

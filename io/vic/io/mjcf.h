@@ -27,6 +27,12 @@
 
 namespace vic::io {
 
+/// MuJoCo refuses a moving body with a principal moment of inertia below
+/// mjMINVAL = 1e-15 kg m^2; a slender rod has 0 about its own axis. Moments
+/// below this floor are given to MuJoCo as the floor: a change of M far
+/// below the plant check's 1e-8 (M's entries are 1e-4 kg m^2 and more).
+inline constexpr double kMujocoMinPrincipalMoment_kgm2 = 1e-14;
+
 /// The ground of an MJCF model: a plane at `height_m` (frame H) under a
 /// foot sphere of radius `foot_radius_m`, with MuJoCo's contact parameters.
 struct MjcfGround {

@@ -4,7 +4,9 @@
 // inertia as principal moments and axes; given a full tensor (ixy, ixz,
 // iyz not all 0) it decomposes it itself and keeps the tensor only to
 // about 1e-6 relative. Given principal moments already (off-diagonals 0)
-// it has nothing to decompose. docs/mujoco.md says why and what is kept.
+// it has nothing to decompose. A principal moment below MuJoCo's floor
+// (a slender rod's 0 about its axis) is given as the floor, as the MJCF
+// writer does (io/mjcf.h). docs/mujoco.md says why and what is kept.
 
 #include <string>
 #include <vector>
