@@ -343,7 +343,7 @@ void RunDesign(const DesignArgs& a) {
   const DesignOutputs plan = PlanOutputs(a.out, leg_problem.has_value());
   // Before the search: a clash or an unwritable folder is reported at once,
   // not after it. The files appear together at the end, or not at all.
-  output::OutputSet out(plan.files, a.force);
+  output::OutputSet out(plan.files, a.force, "--out");
 
   if (!a.quiet) std::cerr << "vic design: " << problem.name << " (" << source << ")\n";
   ProgressPrinter printer(a.quiet);

@@ -19,6 +19,7 @@
 #include "vic/io/design_export.h"
 #include "vic/io/design_problem_yaml.h"
 #include "vic/io/input_error.h"
+#include "vic/io/leg_provenance.h"
 #include "vic/io/robot_gain_table.h"
 #include "vic/io/ros2_params_yaml.h"
 #include "vic/io/schedule_io.h"
@@ -53,12 +54,17 @@ void RunExport(const ExportArgs& a) {
     problem_source += " with the leg and gait of " + a.schedule_file + " (certified_for)";
   }
   const double rate = a.rate_Hz ? *a.rate_Hz : problem.export_rate_Hz;
-  (void)io::GainTableRows(s, rate);  // a bad --rate is reported before any work
+  try {
+    (void)io::GainTableRows(s, rate);  // a bad rate is reported before any work
+  } catch (const io::InputError& e) {
+    if (!a.rate_Hz) throw;
+    throw io::InputError("", "--rate", e.message());
+  }
   const io::ExportPaths paths = io::ExportPathsForPrefix(output::OutputPrefix(a.out, "gains"));
   const std::vector<output::OutputFile> selected = paths.Outputs(a.formats);
   // Before the work: a clash or an unwritable folder is reported at once.
   // The files appear together at the end, the certificate last.
-  output::OutputSet out(selected, a.force);
+  output::OutputSet out(selected, a.force, "--out");
   const bool with_certificate = std::any_of(selected.begin(), selected.end(),
                                             [](const output::OutputFile& f) { return f.seal; });
   const bool stale_certificate = std::filesystem::exists(paths.certificate_json);
@@ -107,6 +113,10 @@ void RunExport(const ExportArgs& a) {
   io::ExportRecord record =
       ExportRecordOf(problem, assessment, ToolVersion(), a.schedule_file, problem_source);
   record.certified_for_yaml = io::CertifiedForYaml(problem.leg, problem.gait);
+  // Where the leg came from (its URDF and hash, the path taken from the
+  // certificate's folder), as `vic design` records it.
+  record.leg_provenance = io::LegProvenanceJson(
+      problem.leg, std::filesystem::path(paths.certificate_json).parent_path().string());
   io::WriteExports(out, paths, a.formats, s, rate, record, a.ros2);
   for (const std::string& w : out.Commit()) std::cout << "wrote " << w << "\n";
   if (!with_certificate && stale_certificate) {

@@ -148,7 +148,7 @@ void RunSimulate(const SimulateArgs& a) {
   const bool report_beside =
       !a.report_file.empty() && output::OutputFolder(a.report_file) == output::OutputFolder(csv);
   if (report_beside) outputs.push_back({a.report_file});
-  output::OutputSet out(outputs, a.force);
+  output::OutputSet out(outputs, a.force, "--out");
   std::optional<output::OutputSet> html;
   if (!a.report_file.empty() && !report_beside)
     html.emplace(std::vector<output::OutputFile>{{a.report_file}}, a.force, "--report");

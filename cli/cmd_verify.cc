@@ -51,10 +51,10 @@ struct VerifyArgs {
   std::string plot_file;
   std::string report_file;  // --report F.html
   bool force = false;
-  bool quiet = false;   // no progress on stderr
-  bool exact = false;   // the exact path for every schedule condition
-  bool all_t = false;   // Assumption 3 and Theorem 1 for all t over the tube
-  double tube_m = 0.0;  // the tube's radius, m
+  bool quiet = false;    // no progress on stderr
+  bool exact = false;    // the exact path for every schedule condition
+  bool sampled = false;  // the fast mode: Assumption 3 and Theorem 1 sampled
+  double tube_m = 0.0;   // the tube's radius, m
   double tube_velocity_mps = 0.0;
   std::string certificate_file;  // re-check an exported certificate instead
 };
@@ -172,7 +172,14 @@ io::TableSummary TableSummaryOf(const std::string& path, const io::GainTableFile
 ScheduleToVerify ReadScheduleToVerify(const VerifyArgs& args, io::VerifyInputs* in) {
   ScheduleToVerify read;
   if (!args.table_file.empty()) {
-    const io::GainTableFile file = io::LoadGainTableCsv(args.table_file, args.alpha);
+    const io::GainTableFile file = [&] {
+      try {
+        return io::LoadGainTableCsv(args.table_file, args.alpha);
+      } catch (const io::InputError& e) {
+        if (args.alpha || e.field() != "alpha") throw;
+        throw io::InputError(e.file(), e.field(), e.message() + " or pass --alpha A");
+      }
+    }();
     GainTableFitOptions fit_options;
     fit_options.harmonics = args.harmonics;
     GainTableFit fit;
@@ -205,11 +212,12 @@ VerifyOptions VerifyOptionsOf(const VerifyArgs& args, ConditionSet set,
   options.conditions = set;
   options.certifier.eps = args.eps;
   options.certifier.horizon_s = args.horizon_s;
-  options.certifier.certify_trajectory = args.all_t;
+  options.certifier.certify_trajectory = !args.sampled;
   options.certifier.tube_radius_m = args.tube_m;
   options.certifier.tube_velocity_mps = args.tube_velocity_mps;
-  if ((args.tube_m > 0.0 || args.tube_velocity_mps > 0.0) && !args.all_t) {
-    throw io::InputError("", "--tube", "a tube is certified with --all-t only");
+  if ((args.tube_m > 0.0 || args.tube_velocity_mps > 0.0) && args.sampled) {
+    throw io::InputError("", "--tube",
+                         "a tube is certified for all t, not sampled: drop --sampled");
   }
   if (args.exact) {
     options.exact.use = ExactUse::kAlways;
@@ -334,8 +342,9 @@ void RunVerify(const VerifyArgs& args) {
   in.observer_gain_X = X;
   in.leg = "'" + lg.leg.name + "' (" + lg.leg_source + ")";
   std::ostringstream gait_text;
-  gait_text << lg.gait_source << ", period " << lg.gait.period_s << " s, sampled every "
-            << verified.profile.step_s * 1e3 << " ms";
+  gait_text << lg.gait_source << ", period " << lg.gait.period_s << " s";
+  if (args.sampled)
+    gait_text << ", sampled every " << verified.profile.step_s * 1e3 << " ms (--sampled)";
   in.gait = gait_text.str();
   in.notes.insert(in.notes.end(), verified.notes.begin(), verified.notes.end());
   if (in.table) {
@@ -362,7 +371,8 @@ void RegisterVerifyCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "verify",
       "Check a gain schedule's stability conditions (docs/theory.md sections 8-9): certify A1 and "
-      "C1-C4 (or the paper's C4p) for all t, sample Assumption 3 and Theorem 1 along the gait. "
+      "C1-C4 (or the paper's C4p), Assumption 3 and Theorem 1 for all t (--sampled: the fast "
+      "mode, Assumption 3 and Theorem 1 at 1 ms samples only). "
       "Exit code 0 certified, 1 violated, 3 inconclusive, 2 bad input.");
   CLI::Option* schedule =
       cmd->add_option("schedule", args->schedule_file,
@@ -413,14 +423,15 @@ void RegisterVerifyCommand(CLI::App& app) {
   cmd->add_flag("--exact", args->exact,
                 "decide every schedule condition by the exact path (exact rational arithmetic; "
                 "by default it decides only where the Weyl path is inconclusive)");
-  cmd->add_flag("--all-t", args->all_t,
-                "certify Assumption 3 and Theorem 1 for all t (interval enclosures of M_e over "
-                "each 1 ms piece) instead of sampling them every 1 ms");
+  cmd->add_flag("--sampled", args->sampled,
+                "the fast mode: sample Assumption 3 and Theorem 1 every 1 ms along the desired "
+                "motion (nothing proven between samples) instead of certifying them for all t");
   cmd->add_option("--tube", args->tube_m,
-                  "with --all-t: every foot position within this distance (m) of the desired one")
+                  "certify Assumption 3 and Theorem 1 for every foot position within this "
+                  "distance (m) of the desired one")
       ->capture_default_str();
   cmd->add_option("--tube-velocity", args->tube_velocity_mps,
-                  "with --all-t: every foot velocity within this (m/s) of the desired one")
+                  "and every foot velocity within this (m/s) of the desired one")
       ->capture_default_str();
   CLI::Option* certificate =
       cmd->add_option("--certificate", args->certificate_file,

@@ -141,6 +141,10 @@ int main(int argc, char** argv) {
       "VIC Designer: design, certify, simulate and export variable impedance gain "
       "schedules for robot legs"};
   app.set_version_flag("--version", vic::cli::ToolVersion());
+  // Errors of the command line read as every other error of vic does.
+  app.failure_message([](const CLI::App* a, const CLI::Error& e) {
+    return "vic: error: " + CLI::FailureMessage::simple(a, e);
+  });
   app.require_subcommand(1);
   vic::cli::RegisterModelCommand(app);
   vic::cli::RegisterSimulateCommand(app);
@@ -159,6 +163,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : vic::io::kExitBadInput;
+  } catch (const vic::io::FileExistsError& e) {
+    std::cerr << "vic: error: " << e.what() << "; pass --force to overwrite it\n";
+    return vic::io::kExitBadInput;
   } catch (const vic::io::InputError& e) {
     std::cerr << "vic: error: " << e.what() << "\n";
     return vic::io::kExitBadInput;

@@ -23,6 +23,7 @@ add_library(vic_io
   verify_json.cc
   certificate_json.cc
   certificate_check.cc
+  certificate_trajectory.cc
   design_export.cc
   ${CMAKE_CURRENT_BINARY_DIR}/default_design_problem.cc
 )

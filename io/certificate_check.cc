@@ -12,6 +12,7 @@
 #include "vic/certifier.h"
 #include "vic/format_number.h"
 #include "vic/io/certificate_json.h"
+#include "vic/io/certificate_trajectory.h"
 #include "vic/io/gain_table_header.h"
 #include "vic/io/input_error.h"
 #include "vic/io/input_file.h"
@@ -73,12 +74,13 @@ bool FindScheduleCondition(const std::string& name, ConditionId* id) {
 // The URDF a certificate's leg_provenance names (beside the certificate's
 // folder, or absolute) against its recorded SHA-256: a finding, or nothing
 // when the leg was not read from a URDF.
-void RecheckUrdf(const nlohmann::json& j, const std::filesystem::path& dir, CertificateRecheck* r) {
+void RecheckUrdf(const JsonInput& in, const std::filesystem::path& dir, CertificateRecheck* r) {
+  const nlohmann::json& j = in.root();
   if (!j.contains("leg_provenance") || !j["leg_provenance"].is_object()) return;
   const nlohmann::json& urdf = j["leg_provenance"].value("urdf", nlohmann::json());
   if (!urdf.is_object()) return;
-  const std::string name = urdf.value("path", "");
-  const std::string recorded = urdf.value("sha256", "");
+  const std::string name = in.String(urdf, "path", "leg_provenance.urdf.");
+  const std::string recorded = in.String(urdf, "sha256", "leg_provenance.urdf.");
   const std::filesystem::path path =
       std::filesystem::path(name).is_absolute() ? std::filesystem::path(name) : dir / name;
   const std::string item = "URDF " + name + ": SHA-256";
@@ -121,7 +123,7 @@ CertificateRecheck RecheckCertificate(const std::string& certificate_path,
   // 1. Every listed file against its SHA-256.
   std::map<std::string, std::string> bytes;  // key -> file contents (read and found)
   std::map<std::string, std::string> names;
-  for (const auto& [key, entry] : j.at("files").items()) {
+  for (const auto& [key, entry] : in.Get(j, "files", "").items()) {
     if (!entry.contains("file") || entry["file"].is_null()) {
       r.not_checked.push_back(key + ": not exported with the certificate");
       continue;
@@ -130,7 +132,7 @@ CertificateRecheck RecheckCertificate(const std::string& certificate_path,
       throw InputError(certificate_path, "files." + key + ".file", "expected a file name or null");
     }
     const std::string name = entry["file"].get<std::string>();
-    const std::string recorded = entry.value("sha256", "");
+    const std::string recorded = in.String(entry, "sha256", "files." + key + ".");
     if (!IsNameInFolder(name)) {
       add(name + ": SHA-256", false,
           "not a file name in the certificate's folder (an absolute path or a path through "
@@ -156,7 +158,7 @@ CertificateRecheck RecheckCertificate(const std::string& certificate_path,
                            : "is " + actual + ", the certificate says " + recorded);
     if (KeepsBytes(key)) bytes[key] = std::move(content);
   }
-  RecheckUrdf(j, dir, &r);
+  RecheckUrdf(in, dir, &r);
   if (!names.count("schedule")) {
     throw InputError(certificate_path, "files.schedule",
                      "names no schedule file: the verdicts cannot be re-checked (export the "
@@ -166,33 +168,38 @@ CertificateRecheck RecheckCertificate(const std::string& certificate_path,
 
   // 2. The schedule the files hold.
   const std::string schedule_path = (dir / names["schedule"]).string();
-  ImpedanceSchedule s;
+  ScheduleFile file;
   try {
-    s = LoadScheduleYaml(schedule_path);
+    file = LoadScheduleFile(schedule_path);
   } catch (const InputError& e) {
     add(names["schedule"] + ": loads", false, e.what());
     return r;
   }
-  const nlohmann::json& recorded = j.at("schedule");
+  const ImpedanceSchedule& s = file.schedule;
+  const nlohmann::json& recorded = in.Get(j, "schedule", "");
+  const double recorded_omega = in.Number(recorded, "omega_rad_per_s", "schedule.");
+  const double recorded_alpha = in.Number(recorded, "alpha", "schedule.");
+  const long recorded_harmonics = in.Integer(recorded, "harmonics", "schedule.");
   const int harmonics = std::max({s.H.harmonics(), s.D.harmonics(), s.K.harmonics()});
-  const bool same = recorded.value("omega_rad_per_s", 0.0) == s.omega_rad_per_s &&
-                    recorded.value("alpha", 0.0) == s.alpha &&
-                    recorded.value("harmonics", -1) == harmonics;
+  const bool same = recorded_omega == s.omega_rad_per_s && recorded_alpha == s.alpha &&
+                    recorded_harmonics == harmonics;
   add(names["schedule"] + ": w, alpha, harmonics", same,
       "w = " + FormatExact(s.omega_rad_per_s) + " rad/s, alpha = " + FormatExact(s.alpha) +
           " 1/s, " + std::to_string(harmonics) + " harmonics" +
           (same ? ""
-                : "; the certificate says w = " +
-                      FormatExact(recorded.value("omega_rad_per_s", 0.0)) +
-                      ", alpha = " + FormatExact(recorded.value("alpha", 0.0)) + ", " +
-                      std::to_string(recorded.value("harmonics", -1)) + " harmonics"));
-  const nlohmann::json& table = j.at("gain_table");
-  const bool certified = j.at("certified").get<bool>();
-  const std::string leg = j.at("checks").value("leg", "");
+                : "; the certificate says w = " + FormatExact(recorded_omega) +
+                      ", alpha = " + FormatExact(recorded_alpha) + ", " +
+                      std::to_string(recorded_harmonics) + " harmonics"));
+  const nlohmann::json& table = in.Get(j, "gain_table", "");
+  const double rate_Hz = in.Number(table, "rate_Hz", "gain_table.");
+  const bool certified = in.Bool(j, "certified", "");
+  const nlohmann::json& checks = in.Get(j, "checks", "");
+  const std::string leg =
+      in.Get(checks, "leg", "checks.").is_null() ? "" : in.String(checks, "leg", "checks.");
   try {
-    const std::string csv = GainTableCsvText(s, table.at("rate_Hz").get<double>(), certified);
-    const RobotGainTable t = TableFromCsv(csv, table.at("rate_Hz").get<double>(), certified);
-    add("gain_table.sha256", t.table_sha256 == table.at("sha256").get<std::string>(),
+    const std::string csv = GainTableCsvText(s, rate_Hz, certified);
+    const RobotGainTable t = TableFromCsv(csv, rate_Hz, certified);
+    add("gain_table.sha256", t.table_sha256 == in.String(table, "sha256", "gain_table."),
         "the schedule's table hashes to " + t.table_sha256);
     const std::pair<const char*, std::string> regenerated[] = {
         {"gain_table", csv}, {"c_header", GainTableHeaderText(t, leg)}};
@@ -207,24 +214,24 @@ CertificateRecheck RecheckCertificate(const std::string& certificate_path,
   }
 
   // 3. Each schedule condition's verdict and margins, decided again.
-  const double eps = j.at("checks").at("eps").get<double>();
+  const double eps = in.Number(checks, "eps", "checks.");
   CertifierOptions o;
   o.eps = eps;
   ExactOptions x = exact;
   x.use = ExactUse::kAlways;
   std::string why;
   if (!o.IsValid(&why) || !x.IsValid(&why)) throw InputError(certificate_path, "checks.eps", why);
-  const std::string set_name = j.at("checks").at("condition_set").get<std::string>();
+  const std::string set_name = in.String(checks, "condition_set", "checks.");
   const std::vector<ConditionId> set =
       ScheduleConditions(ParseConditionSet(set_name, certificate_path));
-  const std::set<std::string> sampled = {ConditionName(ConditionId::kA3Lower),
-                                         ConditionName(ConditionId::kA3Upper),
-                                         ConditionName(ConditionId::kT1)};
+  const std::set<std::string> trajectory = {ConditionName(ConditionId::kA3Lower),
+                                            ConditionName(ConditionId::kA3Upper),
+                                            ConditionName(ConditionId::kT1)};
   std::set<std::string> seen;
   bool all_pass = true;  // every recorded verdict certified or sampled-ok
-  for (const nlohmann::json& c : j.at("conditions")) {
-    const std::string name = c.at("id").get<std::string>();
-    const std::string recorded_verdict = c.at("verdict").get<std::string>();
+  for (const nlohmann::json& c : in.Array(j, "conditions", "")) {
+    const std::string name = in.String(c, "id", "conditions[].");
+    const std::string recorded_verdict = in.String(c, "verdict", "conditions[].");
     all_pass = all_pass && (recorded_verdict == VerdictName(Verdict::kCertified) ||
                             recorded_verdict == VerdictName(Verdict::kSampledOk));
     if (!seen.insert(name).second) {
@@ -233,7 +240,7 @@ CertificateRecheck RecheckCertificate(const std::string& certificate_path,
     }
     ConditionId id;
     const bool schedule_condition = FindScheduleCondition(name, &id);
-    if (!schedule_condition && !sampled.count(name)) {
+    if (!schedule_condition && !trajectory.count(name)) {
       add(name + ": a condition", false, "not a condition vic checks");
       continue;
     }
@@ -243,26 +250,27 @@ CertificateRecheck RecheckCertificate(const std::string& certificate_path,
       continue;
     }
     if (!schedule_condition) {
-      r.not_checked.push_back(name +
-                              ": sampled along the design problem's gait, which the "
-                              "certificate names but does not carry");
+      id = name == ConditionName(ConditionId::kT1)        ? ConditionId::kT1
+           : name == ConditionName(ConditionId::kA3Upper) ? ConditionId::kA3Upper
+                                                          : ConditionId::kA3Lower;
+      RecheckTrajectoryCondition(c, id, s, file.leg, file.gait, eps, &r.findings, &r.not_checked);
       continue;
     }
     const ConditionResult d = DecideCondition(s, id, o, x);
-    const std::string verdict = c.at("verdict").get<std::string>();
+    const std::string& verdict = recorded_verdict;
     add(name + ": verdict", verdict == VerdictName(d.verdict),
         std::string(VerdictName(d.verdict)) + " by the " + MethodName(d.method) + " path" +
             (verdict == VerdictName(d.verdict) ? "" : "; the certificate says " + verdict));
     // Both enclosures hold the true minimum (the exact bracket, or the Weyl
     // path's refined one beyond the exact path's size): they must meet.
-    if (!c.at("worst_margin").is_number() || !c.at("worst_margin_time_s").is_number()) {
+    const double worst = in.NumberOrNull(c, "worst_margin", "conditions[].");
+    const double worst_time = in.NumberOrNull(c, "worst_margin_time_s", "conditions[].");
+    if (!std::isfinite(worst) || !std::isfinite(worst_time)) {
       add(name + ": margins", false, "the certificate gives no worst margin or no time for it");
       continue;
     }
     const PreparedCondition prepared(s, id);
     const double slack = d.margin_tolerance + kMarginRelSlack * prepared.norm_bound();
-    const double worst = c.at("worst_margin").get<double>();
-    const double worst_time = c.at("worst_margin_time_s").get<double>();
     // From above: a sample of the fast path's grid lies this close to the minimum.
     const double grid = prepared.derivative_bound() * s.period_s() / (2.0 * kSampleGridIntervals);
     bool ok = worst >= d.margin_lower_bound - slack;
@@ -281,11 +289,10 @@ CertificateRecheck RecheckCertificate(const std::string& certificate_path,
       detail += "; at its time t = " + FormatExact(worst_time) + " s the margin is " +
                 FormatExact(at_time) + ", not the certificate's " + FormatExact(worst);
     }
-    const nlohmann::json& lower = c.at("margin_lower_bound");
-    if (lower.is_number() && lower.get<double>() > d.worst_margin + slack) {
+    const double lower = in.NumberOrNull(c, "margin_lower_bound", "conditions[].");
+    if (lower > d.worst_margin + slack) {  // NaN (null): no proven bound recorded
       ok = false;
-      detail += "; the certificate's proven lower bound " + FormatExact(lower.get<double>()) +
-                " lies above it";
+      detail += "; the certificate's proven lower bound " + FormatExact(lower) + " lies above it";
     }
     add(name + ": margins", ok, detail);
   }
@@ -301,14 +308,17 @@ CertificateRecheck RecheckCertificate(const std::string& certificate_path,
   }
 
   // 4. The status against what the certificate itself records.
-  const std::string status = j.at("status").get<std::string>();
-  const nlohmann::json& validation = j.at("validation");
-  bool runs_ok = !validation.at("scenarios").empty();
-  for (const nlohmann::json& run : validation.at("scenarios"))
-    runs_ok = runs_ok && run.value("ok", false);
-  const bool backed = all_pass && j.value("certifier_verdict", "") == "certified" &&
-                      validation.value("within_limits", false) && runs_ok &&
-                      validation.at("objective_m").is_number();
+  const std::string status = in.String(j, "status", "");
+  const nlohmann::json& validation = in.Get(j, "validation", "");
+  const nlohmann::json& runs = in.Array(validation, "scenarios", "validation.");
+  bool runs_ok = !runs.empty();
+  for (const nlohmann::json& run : runs)
+    runs_ok = runs_ok && in.Bool(run, "ok", "validation.scenarios[].");
+  const std::string certifier_verdict = in.String(j, "certifier_verdict", "");
+  const bool within_limits = in.Bool(validation, "within_limits", "validation.");
+  const bool objective = std::isfinite(in.NumberOrNull(validation, "objective_m", "validation."));
+  const bool backed =
+      all_pass && certifier_verdict == "certified" && within_limits && runs_ok && objective;
   r.status_certified = status == "certified" && certified;
   const bool consistent = (status == "certified" || status == "NOT CERTIFIED") &&
                           (status == "certified") == certified && (!r.status_certified || backed);

@@ -80,7 +80,7 @@ std::vector<std::string> WriteExports(const output::OutputSet& out, const Export
   auto wanted = [&](const std::string& p) {
     return std::find(selected.begin(), selected.end(), p) != selected.end();
   };
-  const bool certified = record.verdicts.accepted();
+  const bool certified = record.assessment.accepted();
   const std::string leg = record.leg;
   // Everything is composed before the first file is written.
   const std::string schedule_text =

@@ -120,7 +120,17 @@ void ReadSearch(const YamlNode& node, design::SearchOptions* o) {
 }
 
 void ReadAcceptance(const YamlNode& node, design::AcceptanceOptions* a) {
-  node.CheckKeys({"certifier_intervals", "max_tightening_rounds"});
+  node.CheckKeys({"certifier_intervals", "max_tightening_rounds", "tube_m", "tube_velocity_mps"});
+  // The tube Assumption 3 and Theorem 1 are certified over (CertifierOptions
+  // checks the range: IsValid of the problem).
+  if (const auto v = node.Optional("tube_m")) {
+    a->certifier.tube_radius_m = v->NonNegative("m");
+    if (a->certifier.tube_radius_m > 0.1) v->Fail("expected a tube of at most 0.1 m");
+  }
+  if (const auto v = node.Optional("tube_velocity_mps")) {
+    a->certifier.tube_velocity_mps = v->NonNegative("m/s");
+    if (a->certifier.tube_velocity_mps > 10.0) v->Fail("expected at most 10 m/s");
+  }
   if (const auto v = node.Optional("certifier_intervals")) {
     a->certifier.initial_intervals = ReadCount(*v, limits::kMaxCertifierIntervals);
     if (a->certifier.initial_intervals < 1) v->Fail("expected at least 1 interval");

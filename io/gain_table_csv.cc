@@ -330,8 +330,7 @@ class GainTableCsvReader {
       table_.alpha = *header_alpha_;
       out_.alpha_from_header = true;
     } else {
-      throw InputError(file_, "alpha",
-                       "not given: add a '# alpha: A' line (A in 1/s) or pass --alpha A");
+      throw InputError(file_, "alpha", "not given: add a '# alpha: A' line (A in 1/s)");
     }
   }
 

@@ -180,8 +180,8 @@ LegModel ReadUrdfReference(const YamlNode& node) {
 
 LegModel ReadLeg(const YamlNode& node) {
   if (node.IsMap() && node.Has("urdf")) return ReadUrdfReference(node);
-  node.CheckKeys(
-      {"name", "links", "torque_limit_Nm", "armature_kgm2", "gear_ratio", "rotor_inertia_kgm2"});
+  node.CheckKeys({"name", "links", "torque_limit_Nm", "armature_kgm2", "gear_ratio",
+                  "rotor_inertia_kgm2", "reference_posture_rad"});
   LegModel leg;
   if (const auto name = node.Optional("name")) {
     leg.name = name->Name();
@@ -211,6 +211,9 @@ LegModel ReadLeg(const YamlNode& node) {
   }
   if (const auto armature = ReadArmature(node)) {
     for (int i = 0; i < 3; ++i) leg.joint[i].armature_kgm2 = (*armature)[i];
+  }
+  if (const auto ref = node.Optional("reference_posture_rad")) {
+    leg.reference_posture_rad = ref->Vector3("rad");
   }
   std::string why;
   if (!leg.IsValid(&why)) throw InputError(node.file(), node.path(), why);
@@ -264,6 +267,11 @@ std::string LegToYaml(const LegModel& leg, const std::string& comment) {
     out << "torque_limit_Nm: [" << FormatYamlNumber(leg.torque_limit_Nm[0]) << ", "
         << FormatYamlNumber(leg.torque_limit_Nm[1]) << ", "
         << FormatYamlNumber(leg.torque_limit_Nm[2]) << "]\n";
+  }
+  if (leg.reference_posture_rad != Vector3d::Zero()) {
+    out << "reference_posture_rad: ";
+    WriteVector(out, leg.reference_posture_rad);
+    out << "  # the inverse kinematics' branch (the knee's sign)\n";
   }
   return out.str();
 }

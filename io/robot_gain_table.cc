@@ -18,14 +18,14 @@ const char* const kGainTableMatrixField[3] = {"H_kg", "D_N_s_per_m", "K_N_per_m"
 int GainTableRows(const ImpedanceSchedule& s, double rate_Hz) {
   std::string why;
   const int rows = GainTableRowCount(rate_Hz, s.period_s(), &why);
-  if (rows == 0) throw InputError("", "--rate", why);
+  if (rows == 0) throw InputError("", "rate_Hz", why);
   return rows;
 }
 
 std::string ExportStatusLine(bool certified) {
-  return certified ? "CERTIFIED: A1, C1-C4 certified for all t (Weyl bound between samples); "
-                     "Assumption 3 and Theorem 1 sampled along the gait; validation runs within "
-                     "the limits. See the certificate."
+  return certified ? "CERTIFIED: A1, C1-C4, Assumption 3 and Theorem 1 certified for all t "
+                     "(Assumption 3 and Theorem 1 over the certificate's tube around the gait); "
+                     "validation runs within the limits. See the certificate."
                    : "NOT CERTIFIED: this schedule failed certification or validation; see the "
                      "certificate's reasons before using it on a robot.";
 }

@@ -13,6 +13,12 @@ nlohmann::json Nullable(double v, bool present) {
   return present ? FiniteOrNull(v) : nlohmann::json(nullptr);
 }
 
+nlohmann::json MatrixJson(const Matrix3d& A) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int r = 0; r < 3; ++r) out.push_back({A(r, 0), A(r, 1), A(r, 2)});
+  return out;
+}
+
 nlohmann::json IntervalsJson(const std::vector<TimeInterval>& v) {
   nlohmann::json out = nlohmann::json::array();
   for (const TimeInterval& i : v) out.push_back({i.begin_s, i.end_s});
@@ -123,6 +129,8 @@ nlohmann::json VerifyReportJson(const VerifyInputs& in,
         {"lowest_sample_time_s", Nullable(r.lowest_sample_time_s, sampled)},
         {"tube_radius_m", Nullable(r.tube_radius_m, tube)},
         {"tube_velocity_mps", Nullable(r.tube_velocity_mps, tube)},
+        {"observer_gain_X_s_per_kg",
+         r.id == ConditionId::kT1 ? MatrixJson(r.observer_gain_X) : nlohmann::json(nullptr)},
         {"touches_eps", exact ? nlohmann::json(r.touches_eps) : nlohmann::json(nullptr)},
         {"polynomial_degree",
          exact ? nlohmann::json(r.polynomial_degree) : nlohmann::json(nullptr)},

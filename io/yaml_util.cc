@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -396,12 +397,24 @@ std::string ClosestMatch(const std::string& word, const std::vector<std::string>
 std::string FormatYamlNumber(double value) {
   if (std::isnan(value)) return ".nan";
   if (std::isinf(value)) return value > 0 ? ".inf" : "-.inf";
-  char buffer[40];
-  for (int precision = 1; precision <= 17; ++precision) {
-    std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
-    if (std::strtod(buffer, nullptr) == value) break;
+  // The fewest significant digits that read back as `value`.
+  char sci[40];
+  int digits = 1;
+  for (; digits < 17; ++digits) {
+    std::snprintf(sci, sizeof sci, "%.*e", digits - 1, value);
+    if (std::strtod(sci, nullptr) == value) break;
   }
-  return buffer;
+  if (digits == 17) std::snprintf(sci, sizeof sci, "%.16e", value);
+  const char* e = std::strchr(sci, 'e');
+  const int exponent = std::atoi(e + 1);
+  // Those digits in plain decimal where a user writes it so (0.0001 to
+  // below 1e16: 500, 0.15, 20000), else as mantissa and exponent (1e-5).
+  if (exponent >= -4 && exponent < 16) {
+    char plain[48];
+    std::snprintf(plain, sizeof plain, "%.*f", std::max(0, digits - 1 - exponent), value);
+    if (std::strtod(plain, nullptr) == value) return plain;
+  }
+  return std::string(sci, static_cast<std::size_t>(e - sci)) + "e" + std::to_string(exponent);
 }
 
 std::string QuoteYamlString(const std::string& text) {

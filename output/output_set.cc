@@ -184,7 +184,7 @@ void OutputSet::CheckDestination(const std::vector<std::string>& names) const {
     const std::string why = NotAnOutputFile(files_[i].path);
     if (!why.empty()) throw io::InputError(files_[i].path, option_, why);
     if (!overwrite_ && fs::exists(fs::symlink_status(files_[i].path, ec))) {
-      throw io::InputError(files_[i].path, option_, "file exists; pass --force to overwrite it");
+      throw io::FileExistsError(files_[i].path, option_);
     }
   }
 }
@@ -416,10 +416,11 @@ std::vector<std::string> OutputSet::CommitFileByFile(const std::vector<std::stri
       if (!overwrite_) {
         for (const std::string& p : placed) fs::remove(p, ec);
       }
-      throw io::InputError(to.string(), option_,
-                           e == EEXIST ? "file exists (another run wrote it meanwhile); pass "
-                                         "--force to overwrite it"
-                                       : "cannot place the file: " + Errno(e));
+      if (e == EEXIST) {
+        throw io::FileExistsError(to.string(), option_,
+                                  "file exists (another run wrote it meanwhile)");
+      }
+      throw io::InputError(to.string(), option_, "cannot place the file: " + Errno(e));
     }
     placed.push_back(to.string());
   }

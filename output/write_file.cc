@@ -15,7 +15,7 @@ namespace fs = std::filesystem;
 void CheckWritable(const std::string& path, bool overwrite) {
   std::error_code ec;
   if (!overwrite && fs::exists(fs::symlink_status(path, ec))) {
-    throw io::InputError(path, "output", "file exists; pass --force to overwrite it");
+    throw io::FileExistsError(path, "output");
   }
   const fs::path parent = fs::path(path).parent_path();
   if (!parent.empty() && !fs::is_directory(parent, ec)) {

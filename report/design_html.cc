@@ -179,7 +179,7 @@ void GainsSection(const DesignHtmlInput& in, const std::vector<std::string>& svg
           {"H, D and K per axis (rows H, D, K; columns x, y, z) for every schedule; swing "
            "shaded; on H the band between λmin(Me) and λmax(Me) that Assumption 3 asks H to "
            "stay in."},
-          "--no-plots", page);
+          page);
   std::vector<std::vector<std::string>> rows;
   for (const std::string& name : in.summary.FamilyNames()) {
     const design::Assessment& a = in.summary.Family(name)->assessment;
@@ -207,7 +207,7 @@ void MarginsSection(const DesignHtmlInput& in, const std::vector<std::string>& s
           {"λmin(S(t)) of each condition's matrix over the cycle, on a log scale where it stays "
            "positive so that the margin near ε reads; the required level ε dashed, the worst "
            "instant marked, violated intervals shaded."},
-          "--no-plots", page);
+          page);
   const design::FamilyDesign* designed = in.summary.Family("designed");
   if (designed != nullptr) ConditionTable(designed->assessment.results, page);
 }
@@ -234,7 +234,7 @@ void ValidationSection(const DesignHtmlInput& in, const std::vector<std::string>
                    "own RMS), the contact force |f| and the observer's estimate |f̂|; swing "
                    "shaded.") +
        (in.summary.result->paper ? " Last: the paper's Table 1 schedule on its own scale." : "")},
-      "--no-plots", page);
+      page);
   std::vector<std::vector<std::string>> rows;
   const design::DesignProblem& problem = *in.summary.problem;
   for (const std::string& name : in.summary.FamilyNames())
@@ -257,7 +257,7 @@ void ParetoSection(const DesignHtmlInput& in, const std::vector<std::string>& sv
   Figures(svgs.size() > 3 ? std::vector<std::string>{svgs[3]} : std::vector<std::string>{},
           {"Swing tracking error against the measured peak contact force: only computed points, "
            "each labelled with its force limit; filled certified, open not."},
-          "--no-plots", page);
+          page);
   std::vector<std::vector<std::string>> rows;
   for (const report::ParetoRow& r : in.pareto) {
     const bool measured = std::isfinite(r.score.objective_m);

@@ -20,7 +20,9 @@ std::string Verdicts(const design::Assessment& a) {
     else
       ++failing;
   }
-  o << certified << " conditions certified for all t, " << sampled << " sampled ok";
+  o << certified << " conditions certified for all t";
+  if (sampled)
+    o << ", " << sampled << " sampled ok (the fast mode: nothing proven between samples)";
   if (failing) o << ", " << failing << " FAILING";
   return o.str();
 }
@@ -105,6 +107,8 @@ void PrintFamily(std::ostream& o, const design::DesignProblem& problem, const st
       << Millimetres(r.max_error_m) << ", peak contact force " << Newtons(r.peak_contact_force_N)
       << ", max |tau| " << Torques(r.max_torque_Nm) << "\n";
   }
+  // The acceptance's remarks: whether the tube covers these runs, ...
+  for (const std::string& n : a.notes) o << "    note: " << n << "\n";
   if (!Certifiable(f)) {
     for (const std::string& why : a.reasons) o << "      - " << why << "\n";
   } else if (!f.accepted) {

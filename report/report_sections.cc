@@ -44,9 +44,9 @@ void ConditionTable(const std::vector<ConditionResult>& results, HtmlPage* page)
 }
 
 void Figures(const std::vector<std::string>& svgs, const std::vector<std::string>& captions,
-             const std::string& why, HtmlPage* page) {
+             HtmlPage* page) {
   if (svgs.empty()) {
-    page->Paragraph("Plots skipped: " + why + ".", "note");
+    page->Paragraph("Plots skipped: the run was asked for none.", "note");
     return;
   }
   for (std::size_t i = 0; i < svgs.size(); ++i) {

@@ -81,7 +81,7 @@ void WriteSimulateHtml(const std::string& path, const sim::Scenario& scenario,
       captions.push_back(report::PlotPlainText(f.title.substr(0, f.title.find('\n'))));
     }
   }
-  Figures(svgs, captions, "--no-plots", &page);
+  Figures(svgs, captions, &page);
   RunInfoSection(run, &page);
   page.Data(
       {{"format", "vic-simulate-report"},

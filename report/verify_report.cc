@@ -57,7 +57,7 @@ std::string FormatVerifyReport(const io::VerifyInputs& in,
       << (t.closing_row_dropped ? " (closing row at t0 + period dropped)" : "") << ", period "
       << FormatNumber(t.period_s, "%.6g") << " s"
       << (t.period_from_header ? " (header)" : " (time span)") << ", alpha "
-      << (t.alpha_from_header ? "from the header" : "from --alpha") << "\n";
+      << (t.alpha_from_header ? "from the header" : "as given") << "\n";
     o << "  fit: " << t.harmonics << (t.harmonics == 1 ? " harmonic" : " harmonics") << " (at most "
       << t.harmonic_cap << " allowed by the rows); residual at the rows, RMS / max:";
     const char* names[3] = {"H", "D", "K"};
@@ -103,7 +103,7 @@ std::string FormatVerifyReport(const io::VerifyInputs& in,
       o << "exact: zeros of det(S - c I) in u = tan(w t/2), degree " << r.polynomial_degree << ", "
         << r.exact_decisions << " exact decision" << (r.exact_decisions == 1 ? "" : "s") << "\n";
     } else if (r.method == CheckMethod::kIntervalTube) {
-      o << "for all t: interval enclosures of M_e over " << r.inertia_enclosures << " pieces, tube "
+      o << "for all t: interval enclosures of M_e on " << r.inertia_enclosures << " pieces, tube "
         << FormatNumber(r.tube_radius_m * 1e3, "%.3g") << " mm and "
         << FormatNumber(r.tube_velocity_mps, "%.3g") << " m/s around the desired motion\n";
     } else {

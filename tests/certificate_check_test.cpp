@@ -60,7 +60,16 @@ TEST(CertificateCheck, AcceptsAnIntactExportAndNamesEachKindOfTampering) {
   ASSERT_NE(Find(intact, "C2: verdict"), nullptr);
   EXPECT_NE(Find(intact, "C2: verdict")->detail.find("certified by the exact path"),
             std::string::npos);
-  EXPECT_FALSE(intact.not_checked.empty()) << "Assumption 3 and Theorem 1 are not re-checked";
+  EXPECT_FALSE(intact.not_checked.empty()) << "the validation simulations are not re-run";
+  // Assumption 3 is decided again for all t over the tube (the reduced
+  // problem has no observer scenario, so no Theorem 1).
+  for (const char* item :
+       {"A3.lower: verdict", "A3.lower: margins", "A3.upper: verdict", "A3.upper: margins"}) {
+    ASSERT_NE(Find(intact, item), nullptr) << item << "\n" << FormatCertificateRecheck("p", intact);
+    EXPECT_TRUE(Find(intact, item)->agrees) << item << ": " << Find(intact, item)->detail;
+  }
+  EXPECT_NE(Find(intact, "A3.lower: verdict")->detail.find("violated for all t over the tube"),
+            std::string::npos);
 
   auto edit_json = [](const std::filesystem::path& f, const auto& change) {
     nlohmann::json j = nlohmann::json::parse(ReadText(f.string()));
@@ -96,6 +105,19 @@ TEST(CertificateCheck, AcceptsAnIntactExportAndNamesEachKindOfTampering) {
          edit_json(d / "p_certificate.json",
                    [&](nlohmann::json& j) { condition(j, "C2")["margin_lower_bound"] = 5.0; });
        }},
+      {"a3_verdict_edited", "A3.lower: verdict",
+       [&](const std::filesystem::path& d) {
+         edit_json(d / "p_certificate.json",
+                   [&](nlohmann::json& j) { condition(j, "A3.lower")["verdict"] = "certified"; });
+       }},
+      {"a3_margin_inflated", "A3.upper: margins",
+       [&](const std::filesystem::path& d) {
+         edit_json(d / "p_certificate.json", [&](nlohmann::json& j) {
+           nlohmann::json& c = condition(j, "A3.upper");
+           c["worst_margin"] = c["worst_margin"].get<double>() + 0.01;
+           c["margin_lower_bound"] = c["worst_margin"];
+         });
+       }},
       {"eps_raised", "A1.K: verdict",
        [&](const std::filesystem::path& d) {
          edit_json(d / "p_certificate.json", [](nlohmann::json& j) { j["checks"]["eps"] = 3.995; });
@@ -125,6 +147,47 @@ TEST(CertificateCheck, AcceptsAnIntactExportAndNamesEachKindOfTampering) {
   WriteText(dir / "x.json", "{\"format\": \"other\"}");
   EXPECT_THROW(RecheckCertificate(dir / "x.json", exact), InputError);
   EXPECT_THROW(RecheckCertificate(dir / "none.json", exact), InputError);
+
+  // Malformed, or a field of the wrong shape: bad input naming the file and
+  // the field (or the line and column) in the reader's words, never the JSON
+  // library's ("[json.exception...]").
+  const std::string path = (good / "bad.json").string();  // beside the files it names
+  const std::string text = ReadText((good / "p_certificate.json").string());
+  auto refused = [&](const std::string& bad, const std::vector<std::string>& words,
+                     const std::string& what) {
+    WriteText(path, bad);
+    std::vector<std::string> all = {path};
+    all.insert(all.end(), words.begin(), words.end());
+    vic::testing::ExpectInputError([&] { RecheckCertificate(path, exact); }, all, what);
+    try {
+      RecheckCertificate(path, exact);
+    } catch (const std::exception& e) {
+      EXPECT_EQ(std::string(e.what()).find("json.exception"), std::string::npos) << e.what();
+    }
+  };
+  refused(text.substr(0, text.size() / 2), {"malformed JSON", "line", "not closed"}, "truncated");
+  refused("{\n  \"format\": \"vic-certificate\",\n  format_version: 1\n}",
+          {"line 3, column 3 (byte 36)", "unexpected 'format_version'", "double quotes"},
+          "an unquoted name");
+  auto edited = [&](const std::function<void(nlohmann::json&)>& change) {
+    nlohmann::json j = nlohmann::json::parse(text);
+    change(j);
+    return j.dump(2);
+  };
+  refused(edited([](nlohmann::json& j) { j.erase("schedule"); }), {"schedule: missing field"},
+          "no schedule record");
+  refused(edited([](nlohmann::json& j) { j["conditions"] = nlohmann::json::object(); }),
+          {"conditions: expected an array, found object"}, "conditions not a list");
+  refused(edited([&](nlohmann::json& j) { condition(j, "C2").erase("margin_lower_bound"); }),
+          {"conditions[].margin_lower_bound: missing field"}, "no proven bound");
+  refused(edited([](nlohmann::json& j) { j["checks"]["leg"] = 3; }),
+          {"checks.leg: expected a string, found a number"}, "a leg that is a number");
+  refused(edited([](nlohmann::json& j) { j["validation"]["within_limits"] = "yes"; }),
+          {"validation.within_limits: expected true or false, found string"}, "a string flag");
+  refused(edited([](nlohmann::json& j) {
+            j["leg_provenance"] = {{"urdf", {{"path", 1}}}};
+          }),
+          {"leg_provenance.urdf.path: expected a string"}, "a URDF path that is a number");
 }
 
 }  // namespace

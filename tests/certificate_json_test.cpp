@@ -30,13 +30,11 @@ using vic::testing::ExpectInputError;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-ValidationRun Run(const std::string& name, bool ok, double scale) {
-  ValidationRun r;
-  r.scenario = name;
+// A validation run, complete or failed, its metrics scaled by `scale`.
+design::ScenarioRun Run(bool ok, double scale) {
+  design::ScenarioRun r;
   r.ok = ok;
   r.failure = ok ? "" : "diverged at 0.125 s";
-  r.dt_s = 1e-4;
-  r.duration_s = 0.4;
   r.samples = ok ? 200 : 62;
   r.rms_error_m = 1.25e-3 * scale;
   r.max_error_m = 4.5e-3 * scale;
@@ -44,6 +42,15 @@ ValidationRun Run(const std::string& name, bool ok, double scale) {
   r.peak_contact_force_N = 17.5 * scale;
   r.max_torque_Nm = {3.25 * scale, 9.5 * scale, 6.125 * scale};
   return r;
+}
+
+// The scenario a run ran: its name, step and duration.
+design::DesignScenario Scenario(const std::string& name, double dt_s, double duration_s) {
+  design::DesignScenario d;
+  d.scenario.name = name;
+  d.scenario.integration.dt_s = dt_s;
+  d.scenario.integration.duration_s = duration_s;
+  return d;
 }
 
 // The paper's schedule, certified on the rederived set, with a completed
@@ -63,12 +70,13 @@ struct Fixture {
     record.gait = "test gait";
     CertifierOptions o;
     o.eps = record.eps;
-    record.verdicts.results = CertifySchedule(schedule, ConditionSet::kRederived, o);
-    record.verdicts.certified = true;
-    record.verdicts.validation_complete = false;
-    record.verdicts.within_limits = false;
-    record.verdicts.runs = {Run("ground", true, 1.0), Run("late touchdown", false, 3.0)};
-    record.verdicts.reasons = {"scenario 'late touchdown' did not complete"};
+    record.assessment.results = CertifySchedule(schedule, ConditionSet::kRederived, o);
+    record.assessment.certified = true;
+    record.assessment.validation.ok = false;  // a run did not complete
+    record.assessment.validation_ok = false;
+    record.assessment.validation.runs = {Run(true, 1.0), Run(false, 3.0)};
+    record.scenarios = {Scenario("ground", 1e-4, 0.4), Scenario("late touchdown", 2.5e-4, 0.75)};
+    record.assessment.reasons = {"scenario 'late touchdown' did not complete"};
     record.limits.peak_contact_force_N = 18.0;
     record.limits.max_torque_Nm = {kInf, 14.0, kInf};
     const double rate_Hz = 8.0;
@@ -82,15 +90,15 @@ struct Fixture {
 
 TEST(CertificateJson, EveryFactTheSummaryReadsRoundTrips) {
   const Fixture fx;
-  ASSERT_FALSE(fx.record.verdicts.results.empty());
+  ASSERT_FALSE(fx.record.assessment.results.empty());
   const CertificateSummary c = fx.RoundTrip();
   EXPECT_FALSE(c.certified);
   EXPECT_EQ(c.status, "NOT CERTIFIED");
   EXPECT_EQ(c.eps, fx.record.eps);
   EXPECT_EQ(c.condition_set, "rederived");
-  ASSERT_EQ(c.conditions.size(), fx.record.verdicts.results.size());
+  ASSERT_EQ(c.conditions.size(), fx.record.assessment.results.size());
   for (std::size_t i = 0; i < c.conditions.size(); ++i) {
-    const ConditionResult& r = fx.record.verdicts.results[i];
+    const ConditionResult& r = fx.record.assessment.results[i];
     EXPECT_EQ(c.conditions[i].id, ConditionName(r.id));
     EXPECT_EQ(c.conditions[i].verdict, VerdictName(r.verdict));
     EXPECT_EQ(c.conditions[i].method, MethodName(r.method));
@@ -102,11 +110,11 @@ TEST(CertificateJson, EveryFactTheSummaryReadsRoundTrips) {
   // The paper's period of 4 s at 8 Hz.
   EXPECT_EQ(c.rows, 32);
   EXPECT_EQ(c.rows, fx.table.rows());
-  ASSERT_EQ(c.validation.size(), fx.record.verdicts.runs.size());
+  ASSERT_EQ(c.validation.size(), fx.record.assessment.validation.runs.size());
   for (std::size_t i = 0; i < c.validation.size(); ++i) {
-    const ValidationRun& r = fx.record.verdicts.runs[i];
+    const design::ScenarioRun& r = fx.record.assessment.validation.runs[i];
     const CertificateSummary::Run& got = c.validation[i];
-    EXPECT_EQ(got.name, r.scenario);
+    EXPECT_EQ(got.name, fx.record.scenarios[i].scenario.name);
     EXPECT_EQ(got.ok, r.ok);
     EXPECT_EQ(got.rms_error_m, r.rms_error_m);
     EXPECT_EQ(got.max_error_m, r.max_error_m);
@@ -116,7 +124,7 @@ TEST(CertificateJson, EveryFactTheSummaryReadsRoundTrips) {
   EXPECT_EQ(c.files, fx.files);
   // 17 significant digits survive the text (dump) exactly.
   Fixture odd;
-  odd.record.verdicts.runs[0].rms_error_m = 0.1 + 0.2;
+  odd.record.assessment.validation.runs[0].rms_error_m = 0.1 + 0.2;
   EXPECT_EQ(odd.RoundTrip().validation[0].rms_error_m, 0.1 + 0.2);
 }
 
@@ -124,8 +132,8 @@ TEST(CertificateJson, StatusIsCertifiedOnlyWhenCertifiedAndWithinTheLimits) {
   for (bool certified : {false, true}) {
     for (bool within_limits : {false, true}) {
       Fixture fx;
-      fx.record.verdicts.certified = certified;
-      fx.record.verdicts.within_limits = within_limits;
+      fx.record.assessment.certified = certified;
+      fx.record.assessment.validation_ok = within_limits;
       const bool accepted = certified && within_limits;
       const nlohmann::json j = fx.Json();
       EXPECT_EQ(j["certified"], accepted);
@@ -141,9 +149,9 @@ TEST(CertificateJson, ConditionSetIsTheOneTheResultsHold) {
   Fixture fx;
   CertifierOptions o;
   o.eps = fx.record.eps;
-  fx.record.verdicts.results = CertifySchedule(fx.schedule, ConditionSet::kPaper, o);
+  fx.record.assessment.results = CertifySchedule(fx.schedule, ConditionSet::kPaper, o);
   EXPECT_EQ(fx.RoundTrip().condition_set, "paper");
-  fx.record.verdicts.results = CertifySchedule(fx.schedule, ConditionSet::kBoth, o);
+  fx.record.assessment.results = CertifySchedule(fx.schedule, ConditionSet::kBoth, o);
   EXPECT_EQ(fx.RoundTrip().condition_set, "both");
 }
 
@@ -159,10 +167,10 @@ TEST(CertificateJson, NoLimitAndNoObjectiveAreNull) {
   EXPECT_TRUE(j["validation"]["objective_m"].is_null());
   EXPECT_TRUE(std::isnan(fx.RoundTrip().validation_objective_m));
   // Complete, the objective is written; complete but not finite, null.
-  fx.record.verdicts.validation_complete = true;
-  fx.record.verdicts.validation_objective_m = 2.5e-3;
-  EXPECT_EQ(fx.RoundTrip().validation_objective_m, 2.5e-3);
-  fx.record.verdicts.validation_objective_m = kInf;
+  fx.record.assessment.validation.ok = true;
+  fx.record.assessment.validation.objective_m2 = 0.0625;  // J, m^2: sqrt(J) = 0.25 m
+  EXPECT_EQ(fx.RoundTrip().validation_objective_m, 0.25);
+  fx.record.assessment.validation.objective_m2 = kInf;
   EXPECT_TRUE(fx.Json()["validation"]["objective_m"].is_null());
   // A failed run says why; a completed one has no failure.
   j = fx.Json();
@@ -249,7 +257,7 @@ TEST(CertificateJson, AWrongTypeIsAnInputErrorNamingTheFile) {
 // included: written as null, read as NaN.
 TEST(CertificateJson, AFailedRunWithoutFiniteMetricsReadsBack) {
   Fixture fx;
-  ValidationRun& r = fx.record.verdicts.runs[1];
+  design::ScenarioRun& r = fx.record.assessment.validation.runs[1];
   r.rms_error_m = std::nan("");
   r.max_error_m = kInf;
   const CertificateSummary c = fx.RoundTrip();

@@ -123,9 +123,10 @@ TEST(CliRefusals, MujocoValidationThatCannotRunIsRefusedBeforeTheSearch) {
 // Values the command line used to take silently for something else.
 TEST(CliRefusals, CommandLineValuesAreNeverTakenForSomethingElse) {
   TempDir dir("refuse_cli");
-  ExpectRefused("simulate --no-plots --duration 0.01 --out ''", {"--out", "empty"});
+  ExpectRefused("simulate --no-plots --duration 0.01 --out ''", {"vic: error:", "--out", "empty"});
   ExpectRefused("design --seed 99999999999999999999 --quiet --out " + (dir / "x"),
-                {"--seed", "out of the range"});
+                {"vic: error:", "--seed", "out of the range"});
+  ExpectRefused("model --thetadot=0,0,0", {"vic: error:", "--theta is required", "--help"});
   ExpectRefused("desgin", {"vic: error:", "unknown command 'desgin'", "did you mean 'design'"});
   ExpectRefused("verfiy", {"vic: error:", "did you mean 'verify'"});
   // `--out .` is the working folder, with the default name (not "..csv").

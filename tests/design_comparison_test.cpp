@@ -134,6 +134,21 @@ TEST(ComparisonJson, BadFilesNameTheField) {
     EXPECT_EQ(e.field(), "schedules[0].max_torque_Nm[2]");
   }
   EXPECT_THROW(ParseComparisonJson("{", "c.json"), io::InputError);
+  // Malformed: the line and column, what was found and expected, in the
+  // reader's words and not the JSON library's.
+  const std::string text = ComparisonJson(c).dump(2);
+  const std::size_t comma = text.find(',', text.find("\"format\""));
+  try {
+    ParseComparisonJson(text.substr(0, comma) + text.substr(comma + 1), "out/comparison.json");
+    FAIL() << "a missing comma accepted";
+  } catch (const io::InputError& e) {
+    EXPECT_EQ(e.file(), "out/comparison.json");
+    EXPECT_EQ(e.field().rfind("line 3, column 3 (byte ", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unexpected string \"format_version\", expected JSON"),
+              std::string::npos)
+        << e.what();
+    EXPECT_EQ(std::string(e.what()).find("json.exception"), std::string::npos) << e.what();
+  }
   EXPECT_THROW(ParseComparisonJson(R"({"format": "vic-certificate"})", "c.json"), io::InputError);
 }
 

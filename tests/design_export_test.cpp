@@ -116,7 +116,7 @@ TEST_P(Exports, EveryFormatRoundTrips) {
   design::ThreadPool pool(2);
   const ImpedanceSchedule s = GoodSchedule(full);
   const ExportRecord record = Record(p, s, &pool);
-  ASSERT_TRUE(record.verdicts.accepted()) << record.verdicts.reasons.front();
+  ASSERT_TRUE(record.assessment.accepted()) << record.assessment.reasons.front();
   TempDir dir(std::string("exports_") + (full ? "full" : "diag"));
   const ExportPaths paths = ExportPathsForPrefix(dir / "gains");
   const std::vector<std::string> written = WriteExports(paths, {"all"}, s, 250.0, record, false);
@@ -175,9 +175,9 @@ TEST_P(Exports, EveryFormatRoundTrips) {
   EXPECT_EQ(c.condition_set, "rederived");
   EXPECT_EQ(c.table_sha256, csv_sha);
   EXPECT_EQ(c.rows, 250);
-  ASSERT_EQ(c.conditions.size(), record.verdicts.results.size());
+  ASSERT_EQ(c.conditions.size(), record.assessment.results.size());
   for (std::size_t i = 0; i < c.conditions.size(); ++i) {
-    const ConditionResult& r = record.verdicts.results[i];
+    const ConditionResult& r = record.assessment.results[i];
     EXPECT_EQ(c.conditions[i].id, ConditionName(r.id));
     EXPECT_EQ(c.conditions[i].verdict, VerdictName(r.verdict));
     if (r.method == CheckMethod::kSampled) {
@@ -192,9 +192,10 @@ TEST_P(Exports, EveryFormatRoundTrips) {
   ASSERT_EQ(c.validation.size(), 1u);
   EXPECT_TRUE(c.validation[0].ok);
   EXPECT_EQ(c.validation[0].name, p.scenarios[0].scenario.name);
-  EXPECT_EQ(c.validation[0].rms_error_m, record.verdicts.runs[0].rms_error_m);
-  EXPECT_EQ(c.validation[0].peak_contact_force_N, record.verdicts.runs[0].peak_contact_force_N);
-  EXPECT_EQ(c.validation_objective_m, record.verdicts.validation_objective_m);
+  EXPECT_EQ(c.validation[0].rms_error_m, record.assessment.validation.runs[0].rms_error_m);
+  EXPECT_EQ(c.validation[0].peak_contact_force_N,
+            record.assessment.validation.runs[0].peak_contact_force_N);
+  EXPECT_EQ(c.validation_objective_m, record.assessment.validation.objective_m());
   EXPECT_EQ(c.files["schedule"]["sha256"], Sha256Hex(ReadText(paths.schedule_yaml)));
   EXPECT_FALSE(c.files.contains("ros2_params")) << "it holds the certificate's SHA-256";
   EXPECT_EQ(c.files["c_header"]["sha256"], Sha256Hex(ReadText(paths.c_header)));
@@ -260,7 +261,7 @@ TEST(Exports, AnUncertifiedScheduleSaysSoInEveryFile) {
   design::ThreadPool pool(1);
   const ImpedanceSchedule s = PaperSchedule();  // period 4 s, H far below Assumption 3
   const ExportRecord record = Record(p, s, &pool);
-  ASSERT_FALSE(record.verdicts.accepted());
+  ASSERT_FALSE(record.assessment.accepted());
   TempDir dir("uncertified");
   const ExportPaths paths = ExportPathsForPrefix(dir / "paper");
   WriteExports(paths, {"all"}, s, 10.0, record, false);

@@ -17,22 +17,15 @@
 #include <thread>
 #include <vector>
 
+#include "output_test_support.h"
 #include "test_support.h"
 #include "vic/output/output_set.h"
 
 namespace vic::output {
 namespace {
 
+using vic::testing::Ended;
 using vic::testing::TempDir;
-
-// Has process `pid` ended (gone, or a zombie nobody reaps)?
-bool Ended(pid_t pid) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
-  std::string stat;
-  if (!in || !std::getline(in, stat)) return true;
-  const std::size_t close = stat.rfind(')');
-  return close != std::string::npos && close + 2 < stat.size() && stat[close + 2] == 'Z';
-}
 
 // The PIDs, one a line, in `file`.
 std::vector<pid_t> ReadPids(const std::string& file) {

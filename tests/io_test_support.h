@@ -78,6 +78,7 @@ inline void ExpectSameLeg(const LegModel& a, const LegModel& b) {
     EXPECT_EQ(a.link[i].inertia_kgm2, b.link[i].inertia_kgm2) << "link " << i;
     EXPECT_EQ(a.torque_limit_Nm[i], b.torque_limit_Nm[i]) << "joint " << i + 1;
   }
+  EXPECT_EQ(a.reference_posture_rad, b.reference_posture_rad);
 }
 
 // `n` samples 1 ms apart; errors of `error_m` (m) per axis, growing

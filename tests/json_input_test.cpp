@@ -19,8 +19,62 @@ TEST(JsonInput, MalformedTextNamesTheFile) {
     ADD_FAILURE() << "malformed JSON accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), "c.json");
-    EXPECT_EQ(e.field(), "");
+    EXPECT_EQ(e.field(), "line 1, column 7 (the end)");
     EXPECT_NE(std::string(e.what()).find("malformed JSON"), std::string::npos) << e.what();
+  }
+}
+
+// Where the text stops being JSON, as line, column and byte, with what was
+// found there and what was expected: the reader's words, not the library's.
+TEST(JsonInput, MalformedTextNamesTheLineColumnAndWhatWasExpected) {
+  struct Case {
+    std::string text, field, message;
+  };
+  const Case cases[] = {
+      {"{\"a\": }", "line 1, column 7 (byte 7)", "unexpected '}', expected JSON"},
+      {"{\n  \"a\": 1,\n  b: 2\n}", "line 3, column 3 (byte 15)", "unexpected 'b'"},
+      {"{\"a\": tru}", "line 1, column 7 (byte 7)", "unexpected 'tru'"},
+      {"{\"a\": true]", "line 1, column 11 (byte 11)", "unexpected ']'"},
+      {"{\"a\" \"b\"}", "line 1, column 6 (byte 6)", "unexpected string \"b\""},
+      {"{\"a\": [1, 2", "line 1, column 12 (the end)", "ends inside a value"},
+      {"{\"a\": \"\x01\"}", "line 1, column 8 (byte 8)", "unexpected byte 0x01"},
+      {" \n", "", "empty, expected a JSON object"},
+      {"{\"a\": 1e999}", "", "a number beyond the range of a double"},
+  };
+  for (const Case& c : cases) {
+    try {
+      JsonInput(c.text, "c.json");
+      ADD_FAILURE() << c.text << ": accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), "c.json");
+      EXPECT_EQ(e.field(), c.field) << c.text << ": " << e.what();
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
+      EXPECT_EQ(std::string(e.what()).find("json.exception"), std::string::npos) << e.what();
+    }
+  }
+}
+
+// Not an object, or not an array where one is asked for: the node's path
+// and what was found.
+TEST(JsonInput, ANodeOfTheWrongShapeIsNamedWithWhatWasFound) {
+  const JsonInput in(R"({"list": [1], "x": 2})", "c.json");
+  try {
+    in.Get(in.root()["list"], "id", "list[].");
+    ADD_FAILURE() << "a field of a number";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "list[]");
+    EXPECT_NE(std::string(e.what()).find("expected an object with a field id, found array"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(in.Array(in.root(), "list", "").size(), 1u);
+  try {
+    in.Array(in.root(), "x", "");
+    ADD_FAILURE() << "a number as an array";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "x");
+    EXPECT_NE(std::string(e.what()).find("expected an array, found a number"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -36,8 +90,7 @@ TEST(JsonInput, GetReturnsAFieldOrNamesItsPath) {
   };
   const Case cases[] = {{&checks, "condition_set", "checks.", "checks.condition_set"},
                         {&in.root(), "format", "", "format"},
-                        // Not an object: the key cannot be there.
-                        {&in.root()["list"], "id", "list[].", "list[].id"}};
+                        {&checks, "leg", "checks.", "checks.leg"}};
   for (const Case& c : cases) {
     try {
       in.Get(*c.node, c.key, c.path);

@@ -11,7 +11,9 @@
 // - io/ holds the file formats of the model's own types. It includes no
 //   report header, and no designer header except in the reader of the
 //   design problem (design_problem_yaml), whose whole job is to build a
-//   design::DesignProblem; no other io file includes that reader.
+//   design::DesignProblem, and in the certificate (certificate_json), the
+//   record of a schedule assessed against one; no other io file includes
+//   the problem's reader.
 // - report/ holds the views of results and may take the designer's result
 //   types directly; nothing below it includes a report header.
 // - The designer knows no file format, the simulator no designer, and the
@@ -83,7 +85,7 @@ std::vector<fs::path> Sources(const fs::path& dir) {
   return files;
 }
 
-// The io files that may include the designer: the design problem's file format.
+// The io files of the design problem's file format.
 bool IsProblemReader(const fs::path& file) {
   const std::string name = file.filename().string();
   // The problem file's reader and writer, and the problem built from a
@@ -91,6 +93,14 @@ bool IsProblemReader(const fs::path& file) {
   return name == "design_problem_yaml.h" || name == "design_problem_yaml.cc" ||
          name == "design_problem_writer.cc" || name == "leg_design_problem.h" ||
          name == "leg_design_problem.cc" || name == "default_design_problem.cc.in";
+}
+
+// The io files that may include the designer: the design problem's file
+// format, and the certificate's, a schedule assessed against a problem
+// (it takes the designer's assessment, scenarios and limits as they are).
+bool SeesTheDesigner(const fs::path& file) {
+  const std::string name = file.filename().string();
+  return IsProblemReader(file) || name == "certificate_json.h" || name == "certificate_json.cc";
 }
 
 // The layer called `name`.
@@ -113,7 +123,7 @@ std::string ForbiddenInclude(const Layer& layer, const fs::path& file) {
         return inc;
       continue;
     }
-    if (layer.name == "io" && to == "designer" && IsProblemReader(file)) continue;
+    if (layer.name == "io" && to == "designer" && SeesTheDesigner(file)) continue;
     return inc;
   }
   return "";
@@ -147,6 +157,12 @@ TEST(Layering, TheRulesCatchAViolation) {
   EXPECT_EQ(check("c.cc", "#include \"vic/io/design_problem_yaml.h\"\n"),
             "vic/io/design_problem_yaml.h");
   EXPECT_EQ(check("design_problem_yaml.cc", "#include \"vic/designer/design_problem.h\"\n"), "");
+  // The certificate takes the designer's assessment, but not the problem's reader.
+  EXPECT_EQ(check("certificate_json.h", "#include \"vic/designer/acceptance.h\"\n"), "");
+  EXPECT_EQ(check("certificate_json.cc", "#include \"vic/io/design_problem_yaml.h\"\n"),
+            "vic/io/design_problem_yaml.h");
+  EXPECT_EQ(check("certificate_check.cc", "#include \"vic/designer/acceptance.h\"\n"),
+            "vic/designer/acceptance.h");
   EXPECT_EQ(check("d.cc", "#include \"vic/sim/simulator.h\"\n#include \"vic/schedule.h\"\n"), "");
   EXPECT_EQ(check("e.cc", "#include \"vic/output/write_file.h\"\n"), "");
   // output/ takes io's error type and nothing else of ours.

@@ -120,7 +120,10 @@ TEST(LegYaml, Go1LegIsUnitreesFiguresWithRotorsAndFootMerged) {
 
 TEST(LegYaml, WriteThenReadIsExact) {
   TempDir dir("leg_roundtrip");
-  for (const LegModel& leg : {LegFromText(kValidLeg), LoadLegYaml(kHandMadeGo1), PaperLeg()}) {
+  LegModel knee_back = PaperLeg();
+  knee_back.reference_posture_rad = Vector3d(0.0, 0.8, -1.6);
+  for (const LegModel& leg :
+       {LegFromText(kValidLeg), LoadLegYaml(kHandMadeGo1), PaperLeg(), knee_back}) {
     const std::string path = dir / "leg.yaml";
     WriteLegYaml(path, leg, /*overwrite=*/true, "written by io_test\nsecond comment line");
     const std::string text = ReadText(path);
@@ -133,8 +136,15 @@ TEST(LegYaml, WriterRefusesToOverwrite) {
   TempDir dir("leg_overwrite");
   const std::string path = dir / "leg.yaml";
   WriteText(path, "precious\n");
-  ExpectInputError([&] { WriteLegYaml(path, PaperLeg(), false); }, {path, "exists", "--force"},
+  ExpectInputError([&] { WriteLegYaml(path, PaperLeg(), false); }, {path, "exists"},
                    "existing leg file");
+  // A FileExistsError, to which the command line adds its --force; the
+  // library names no flag.
+  try {
+    WriteLegYaml(path, PaperLeg(), false);
+  } catch (const vic::io::FileExistsError& e) {
+    EXPECT_EQ(std::string(e.what()).find("--"), std::string::npos) << e.what();
+  }
   EXPECT_EQ(ReadText(path), "precious\n");
   WriteLegYaml(path, PaperLeg(), true);
   ExpectSameLeg(LoadLegYaml(path), PaperLeg());

@@ -34,6 +34,7 @@ namespace vic::output {
 namespace {
 
 namespace fs = std::filesystem;
+using vic::testing::Ended;
 using vic::testing::Leftovers;
 using vic::testing::ReadText;
 using vic::testing::RunVic;
@@ -281,15 +282,6 @@ TEST(OutputCli, AKilledDesignLeavesNothingOrTheCompleteSet) {
   const std::vector<std::string> left = Leftovers(root);
   if (left.empty()) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure() << left.front() << " left behind";
-}
-
-// Has process `pid` ended (gone, or a zombie nobody reaps)?
-bool Ended(pid_t pid) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
-  std::string stat;
-  if (!in || !std::getline(in, stat)) return true;
-  const std::size_t close = stat.rfind(')');
-  return close != std::string::npos && close + 2 < stat.size() && stat[close + 2] == 'Z';
 }
 
 // Waits for `file` to hold a PID (at most `seconds`); 0 if it never does.

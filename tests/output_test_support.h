@@ -1,7 +1,11 @@
 #pragma once
-// Shared by the tests of output/ (output_set_test, output_cli_test).
+// Shared by the tests of output/ (output_set_test, output_cli_test,
+// interrupt_test).
+
+#include <sys/types.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -17,6 +21,15 @@ inline std::vector<std::string> Leftovers(const std::string& root) {
     }
   }
   return out;
+}
+
+/// Has process `pid` ended (gone, or a zombie nobody reaps)?
+inline bool Ended(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string stat;
+  if (!in || !std::getline(in, stat)) return true;
+  const std::size_t close = stat.rfind(')');
+  return close != std::string::npos && close + 2 < stat.size() && stat[close + 2] == 'Z';
 }
 
 }  // namespace vic::testing

@@ -31,8 +31,9 @@ TEST(GainTableRows, AreRateTimesPeriodAndMustBeWhole) {
     GainTableRows(s, 1e8);
     ADD_FAILURE() << "1e8 rows accepted";
   } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "--rate");
+    EXPECT_EQ(e.field(), "rate_Hz");  // the library's name; `vic export` says --rate
     EXPECT_NE(std::string(e.what()).find("beyond the limit"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find("--"), std::string::npos) << e.what();
   }
   EXPECT_EQ(GainTableRows(s, limits::kMaxGainTableRows), limits::kMaxGainTableRows);
 }

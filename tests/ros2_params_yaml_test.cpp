@@ -179,8 +179,8 @@ TEST(Ros2ParamsYaml, RoundTripsBitForBit) {
 
 TEST(Ros2ParamsYaml, EveryDoubleHasADecimalPointAndReadsBackExactly) {
   const std::vector<std::pair<double, std::string>> cases = {
-      {500.0, "500.0"}, {0.0, "0.0"},        {-3.0, "-3.0"},   {1e-05, "1.0e-05"},
-      {0.1, "0.1"},     {2.5e20, "2.5e+20"}, {1e21, "1.0e+21"}};
+      {500.0, "500.0"}, {0.0, "0.0"},       {-3.0, "-3.0"},  {1e-05, "1.0e-5"},
+      {0.1, "0.1"},     {2.5e20, "2.5e20"}, {1e21, "1.0e21"}};
   for (const auto& [v, spelt] : cases) {
     EXPECT_EQ(Ros2Double(v), spelt) << v;
     EXPECT_EQ(std::stod(Ros2Double(v)), v) << v;

@@ -16,6 +16,7 @@
 
 #include "vic/gain_table.h"
 #include "vic/io/input_error.h"
+#include "vic/leg_dynamics.h"
 #include "vic/limits.h"
 #include "vic/schedule.h"
 
@@ -263,7 +264,12 @@ TEST(ScheduleIo, CsvErrorsNameFileLineAndColumn) {
   ExpectInputError(parse("# period_s: abc\n" + header + row0), "g.csv", "line 1: period_s",
                    "expected a number > 0 in s, got 'abc'");
   ExpectInputError(parse(header + row0 + "1,1,1,1,2,2,2,3,3,3\n", std::nullopt), "g.csv", "alpha",
-                   "--alpha");
+                   "not given: add a '# alpha: A' line (A in 1/s)");
+  try {  // the reader says what the file lacks; only the command line names its flag
+    parse(header + row0 + "1,1,1,1,2,2,2,3,3,3\n", std::nullopt)();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).find("--"), std::string::npos) << e.what();
+  }
   ExpectInputError(parse("# just a comment\n"), "g.csv", "", "no header row");
   ExpectInputError([] { LoadGainTableCsv("/nonexistent/g.csv", 1.0); }, "/nonexistent/g.csv", "",
                    "no such file");
@@ -294,6 +300,22 @@ TEST_F(ScheduleIoFiles, ALegTheLegFileCannotHoldIsNotCarried) {
   const ScheduleFile f = LoadScheduleFile(path);
   EXPECT_FALSE(f.leg);
   EXPECT_FALSE(f.gait);
+}
+
+// A leg whose knee bends back (a URDF leg of the paper's shape, its
+// reference posture's theta3 < 0) is carried with its branch: read back, its
+// inverse kinematics bends the knee back, as the leg certified did.
+TEST_F(ScheduleIoFiles, AKneeBackLegIsCarriedWithItsBranch) {
+  LegModel leg = PaperLeg();
+  leg.reference_posture_rad = Vector3d(0.0, 0.0, -0.3);
+  const std::string path = Path("s.yaml");
+  std::ofstream(path) << ScheduleToYaml(PaperSchedule()) + CertifiedForYaml(leg, GaitParameters{});
+  const ScheduleFile f = LoadScheduleFile(path);
+  ASSERT_TRUE(f.leg);
+  EXPECT_EQ(f.leg->reference_posture_rad, leg.reference_posture_rad);
+  Vector3d theta;
+  ASSERT_TRUE(InverseKinematics(*f.leg, Vector3d(0.0, -0.15, -0.45), &theta, nullptr));
+  EXPECT_LT(theta(2), 0.0);
 }
 
 TEST_F(ScheduleIoFiles, AScheduleCarriesTheLegAndGaitItWasCertifiedFor) {

@@ -68,9 +68,32 @@ TEST_F(VerifyCli, DefaultChecksThePaperAndFindsAssumption3Violated) {
   const RunResult r = Verify("");
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("paper's Table 1"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("A3.lower  sampled-violated"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("A3.lower  violated"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("C4        certified"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("overall: violated (exit code 1)"), std::string::npos) << r.out;
+}
+
+// Every condition is decided for all t unless the fast mode is asked for:
+// no report says "sampled" without --sampled, and every one that does
+// names the mode.
+TEST_F(VerifyCli, NothingIsSampledUnlessTheFastModeIsAskedFor) {
+  for (const std::string& args : {std::string(""), Write("good.yaml", kGoodSchedule)}) {
+    const RunResult r = Verify(args);
+    EXPECT_EQ(r.out.find("sampled"), std::string::npos) << r.out;
+    const RunResult j = Verify(args + " --json");
+    const nlohmann::json report = nlohmann::json::parse(j.out);  // outlives the loop
+    for (const auto& c : report["conditions"]) {
+      EXPECT_NE(c["method"], "sampled") << c["id"];
+      const std::string v = c["verdict"];
+      EXPECT_TRUE(v == "certified" || v == "violated" || v == "inconclusive") << c["id"] << v;
+    }
+    const RunResult fast = Verify(args + " --sampled");
+    EXPECT_NE(fast.out.find("sampled: "), std::string::npos) << fast.out;
+    EXPECT_NE(fast.out.find("nothing is proven between samples"), std::string::npos) << fast.out;
+  }
+  const RunResult tube = Verify("--sampled --tube 0.001");
+  EXPECT_EQ(tube.exit_code, 2);
+  EXPECT_NE(tube.err.find("--tube"), std::string::npos) << tube.err;
 }
 
 TEST_F(VerifyCli, JsonHasOneObjectPerConditionAndTheOverallVerdict) {
@@ -97,8 +120,12 @@ TEST_F(VerifyCli, JsonHasOneObjectPerConditionAndTheOverallVerdict) {
   EXPECT_NEAR((*c4p)["violated_intervals"][0][1].get<double>(), 2.98, 0.01);
   EXPECT_EQ((*FindCondition(j, "C4"))["verdict"], "certified");
   EXPECT_TRUE((*FindCondition(j, "C4"))["witness_time_s"].is_null());
-  EXPECT_EQ((*FindCondition(j, "A3.lower"))["method"], "sampled");
-  EXPECT_EQ((*FindCondition(j, "A3.lower"))["samples"], 4001);
+  EXPECT_EQ((*FindCondition(j, "A3.lower"))["method"], "interval-tube");
+  EXPECT_EQ((*FindCondition(j, "A3.lower"))["tube_radius_m"], 0.0);
+  const nlohmann::json fast =
+      nlohmann::json::parse(Verify(kData + "paper_schedule.yaml --json --sampled").out);
+  EXPECT_EQ((*FindCondition(fast, "A3.lower"))["method"], "sampled");
+  EXPECT_EQ((*FindCondition(fast, "A3.lower"))["samples"], 4001);
   bool note = false;
   for (const auto& n : j["notes"])
     note = note || n.get<std::string>().find("total time derivative") != std::string::npos;
@@ -112,7 +139,7 @@ TEST_F(VerifyCli, GainTableGivesThePaperVerdicts) {
   EXPECT_EQ(j["table"]["harmonics"], 1);
   EXPECT_EQ(j["table"]["tolerance_met"], true);
   EXPECT_EQ((*FindCondition(j, "C2"))["verdict"], "certified");
-  EXPECT_EQ((*FindCondition(j, "A3.lower"))["verdict"], "sampled-violated");
+  EXPECT_EQ((*FindCondition(j, "A3.lower"))["verdict"], "violated");
 }
 
 TEST_F(VerifyCli, ExitCodeZeroWhenEverythingHolds) {
@@ -182,7 +209,7 @@ TEST_F(VerifyCli, ExactFlagDecidesEveryScheduleConditionExactly) {
     EXPECT_LE(c["margin_lower_bound"].get<double>(), c["worst_margin"].get<double>()) << id;
   }
   EXPECT_EQ((*FindCondition(j, "C4p"))["verdict"], "violated");
-  EXPECT_EQ((*FindCondition(j, "A3.lower"))["method"], "sampled");
+  EXPECT_EQ((*FindCondition(j, "A3.lower"))["method"], "interval-tube");
   // The exact path decides whole periods only.
   r = Verify(kData + "paper_schedule.yaml --exact --horizon 1");
   EXPECT_EQ(r.exit_code, 2);
@@ -227,6 +254,9 @@ TEST_F(VerifyCli, BadInputIsExitCodeTwoWithTheField) {
     std::string args, message;
   };
   const std::string bad = Write("bad.yaml", "period_s: 1\nalpha: 2\nH: {constant: [1, 1]}\n");
+  const std::string no_alpha = Write("no_alpha.csv",
+                                     "# period_s: 1\nt,H11,H22,H33,D11,D22,D33,K11,K22,K33\n"
+                                     "0,1,1,1,2,2,2,3,3,3\n0.5,1,1,1,2,2,2,3,3,3\n");
   const Case cases[] = {
       {"/nonexistent/s.yaml", "/nonexistent/s.yaml: no such file"},
       {bad, "H.constant: expected a list of 3 numbers"},
@@ -235,6 +265,9 @@ TEST_F(VerifyCli, BadInputIsExitCodeTwoWithTheField) {
       {"--X 0", "--X"},
       {"--conditions papper", "papper"},
       {kData + "paper_schedule.yaml --table " + kData + "paper_gain_table.csv", "not both"},
+      // The reader asks for a '# alpha:' line; the command line adds its flag.
+      {"--table " + no_alpha, no_alpha + ": alpha: not given: add a '# alpha: A' line (A in "
+                                         "1/s) or pass --alpha A"},
   };
   for (const Case& c : cases) {
     const RunResult r = Verify(c.args);
@@ -255,6 +288,10 @@ TEST_F(VerifyCli, PlotIsWrittenAndNeverOverwrittenUnlessForced) {
   const std::string marker = Write("keep.png", "not a png");
   r = Verify("--plot " + marker);
   EXPECT_EQ(r.exit_code, 2);
+  // The library says the file exists; the command line names its flag.
+  EXPECT_NE(r.err.find(marker + ": --plot: file exists; pass --force to overwrite it"),
+            std::string::npos)
+      << r.err;
   std::ifstream k(marker);
   std::string text;
   std::getline(k, text);

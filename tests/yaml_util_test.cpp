@@ -5,12 +5,16 @@
 
 #include <gtest/gtest.h>
 #include <unistd.h>
+#include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -34,6 +38,49 @@ TEST(YamlUtil, FormattedNumbersReadBackExactly) {
   }
   EXPECT_EQ(FormatYamlNumber(0.15), "0.15");
   EXPECT_EQ(FormatYamlNumber(std::numeric_limits<double>::infinity()), ".inf");
+}
+
+// As a user types numbers: plain decimal where it is short (no "5e+02"
+// for 500), mantissa and exponent for the very small and the very large,
+// and never a bit lost: every spelling reads back as the same double,
+// through yaml-cpp as through strtod.
+TEST(YamlUtil, FormattedNumbersAreSpeltAsAUserTypesThem) {
+  const std::pair<double, const char*> cases[] = {{500.0, "500"},
+                                                  {20000.0, "20000"},
+                                                  {0.15, "0.15"},
+                                                  {-0.0002, "-0.0002"},
+                                                  {1e-4, "0.0001"},
+                                                  {1e-5, "1e-5"},
+                                                  {2.5e20, "2.5e20"},
+                                                  {1e15, "1000000000000000"},
+                                                  {1e16, "1e16"},
+                                                  {-3.0, "-3"},
+                                                  {0.0, "0"},
+                                                  {150.5, "150.5"},
+                                                  {1.0 / 3.0, "0.3333333333333333"},
+                                                  {6.02214076e23, "6.02214076e23"},
+                                                  {5e-324, "5e-324"},
+                                                  {0.1 + 0.2, "0.30000000000000004"}};
+  for (const auto& [v, spelt] : cases) EXPECT_EQ(FormatYamlNumber(v), spelt) << v;
+  std::mt19937_64 random(7);
+  for (int i = 0; i < 20000; ++i) {
+    double v;
+    const std::uint64_t bits = random();
+    std::memcpy(&v, &bits, sizeof v);
+    if (!std::isfinite(v)) continue;
+    const std::string text = FormatYamlNumber(v);
+    EXPECT_EQ(std::strtod(text.c_str(), nullptr), v) << text;
+    EXPECT_EQ(std::signbit(std::strtod(text.c_str(), nullptr)), std::signbit(v)) << text;
+    if (i % 100 == 0) {
+      EXPECT_EQ(YAML::Load(text).as<double>(), v) << text;
+    }
+  }
+  for (double scale : {1e-6, 1e-3, 1.0, 1e3, 1e6, 1e12}) {  // typical decimals
+    for (int k = 1; k < 200; ++k) {
+      const double v = k * 0.37 * scale;
+      EXPECT_EQ(std::strtod(FormatYamlNumber(v).c_str(), nullptr), v) << FormatYamlNumber(v);
+    }
+  }
 }
 
 // Each way an input file can be wrong has its own message (issue 9: a

@@ -3,15 +3,18 @@
 // margins and their times: the verify report's JSON, verify_report.h), how
 // it came out, the validation runs and their limits, and the SHA-256 of the
 // gain table and of every other file written with it. Read back by
-// ParseCertificateJson (round trips are tested).
+// ParseCertificateJson (round trips are tested). The certificate is the
+// file format of a schedule assessed against a design problem: it takes the
+// designer's assessment, scenarios and limits as they are.
 
 #include <array>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "vic/designer/acceptance.h"
+#include "vic/designer/design_problem.h"
 #include "vic/io/robot_gain_table.h"
-#include "vic/io/schedule_verdicts.h"
 #include "vic/schedule.h"
 
 namespace vic::io {
@@ -24,8 +27,13 @@ struct ExportRecord {
   std::string tool;             ///< "vic 0.1.0"
   std::string schedule_source;  ///< where the schedule came from
   std::string problem;          ///< the design problem whose checks and scenarios were used
-  ScheduleVerdicts verdicts;    ///< certification and validation of the schedule
-  RunLimits limits;             ///< the limits of the validation runs
+  /// The schedule's assessment against the problem (design::Assess): the
+  /// certifier's results, the validation runs, why it is not accepted.
+  design::Assessment assessment;
+  /// The problem's scenarios, in the order of the validation runs (each
+  /// run's name, integration step and duration), and the runs' limits.
+  std::vector<design::DesignScenario> scenarios;
+  design::ScenarioLimits limits;
   double eps = 0.0;
   std::string leg, gait;
   /// Where the leg came from (LegProvenanceJson, leg_provenance.h); null =

@@ -14,10 +14,13 @@ class InputError : public std::runtime_error {
   InputError(std::string file, std::string field, std::string message)
       : std::runtime_error(Compose(file, field, message)),
         file_(std::move(file)),
-        field_(std::move(field)) {}
+        field_(std::move(field)),
+        message_(std::move(message)) {}
 
   const std::string& file() const { return file_; }
   const std::string& field() const { return field_; }
+  /// What is wrong, without the file and the field.
+  const std::string& message() const { return message_; }
 
  private:
   static std::string Compose(const std::string& file, const std::string& field,
@@ -29,6 +32,15 @@ class InputError : public std::runtime_error {
   }
   std::string file_;
   std::string field_;
+  std::string message_;
+};
+
+/// An output file that exists and was not to be overwritten. The library
+/// says so in its own terms; the command line adds how to overwrite it.
+class FileExistsError : public InputError {
+ public:
+  FileExistsError(std::string file, std::string field, std::string message = "file exists")
+      : InputError(std::move(file), std::move(field), std::move(message)) {}
 };
 
 }  // namespace vic::io

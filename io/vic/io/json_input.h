@@ -12,7 +12,8 @@ namespace vic::io {
 class JsonInput {
  public:
   /// Parses `text`, read from `file` (used in messages only). Throws
-  /// InputError(file, "", "malformed JSON: ...") if it is not JSON.
+  /// InputError(file, "line L, column C (byte B)", "malformed JSON: ...")
+  /// saying what it found and what was expected if it is not JSON.
   JsonInput(const std::string& text, std::string file);
 
   /// The parsed document.
@@ -22,7 +23,8 @@ class JsonInput {
 
   /// node[key] for an object `node` at `path` ("" for the root, "checks."
   /// for a member, with its trailing dot). Throws InputError(file, path +
-  /// key, "missing field") if node is not an object or lacks `key`.
+  /// key, "missing field") if node lacks `key`, and InputError(file, path,
+  /// "expected an object ...") if node is not an object.
   const nlohmann::json& Get(const nlohmann::json& node, const char* key,
                             const std::string& path) const;
   /// Get() of a number, a number or null (read as NaN: the writers write a
@@ -34,6 +36,9 @@ class JsonInput {
   long Integer(const nlohmann::json& node, const char* key, const std::string& path) const;
   bool Bool(const nlohmann::json& node, const char* key, const std::string& path) const;
   std::string String(const nlohmann::json& node, const char* key, const std::string& path) const;
+  /// Get() of an array.
+  const nlohmann::json& Array(const nlohmann::json& node, const char* key,
+                              const std::string& path) const;
 
  private:
   nlohmann::json root_;

@@ -13,6 +13,8 @@
 //       attached_bodies:                            # rigidly fixed to the link
 //         - {name: foot, mass_kg: 0.06, com_m: [0, 0, -0.213], inertia_kgm2: [...]}
 //   torque_limit_Nm: [23.7, 23.7, 35.55]            # joints 1-3; omit for none
+//   reference_posture_rad: [0, 0.9, -1.8]           # optional IK branch: the knee's
+//                                                   # sign (default 0: theta3 > 0)
 //
 // Per link: length_m and mass_kg are required. com_m (m, in the link's own
 // frame, origin at the joint that moves it) defaults to mid-length along

@@ -25,7 +25,7 @@ inline constexpr int kGainTableDigits = 17;
 extern const char* const kGainTableMatrixField[3];
 
 /// Rows of a gain table at `rate_Hz` over one period of `s`. Throws
-/// InputError (field `--rate`) unless rate * period is a whole number >= 2
+/// InputError (field `rate_Hz`) unless rate * period is a whole number >= 2
 /// and at most limits::kMaxGainTableRows.
 int GainTableRows(const ImpedanceSchedule& s, double rate_Hz);
 

@@ -150,8 +150,10 @@ std::size_t EditDistance(const std::string& a, const std::string& b);
 /// "mass_kg"); empty if none is close.
 std::string ClosestMatch(const std::string& word, const std::vector<std::string>& choices);
 
-/// The shortest decimal text that reads back as exactly `value` ("0.15",
-/// "1e-05", ".inf"), for files that must round-trip.
+/// The shortest decimal text that reads back as exactly `value`, as a user
+/// types it: plain decimal from 0.0001 to below 1e16 ("500", "0.15",
+/// "-0.0002"), else mantissa and exponent ("1e-5", "2.5e20"); ".inf",
+/// "-.inf", ".nan". For files that must round-trip.
 std::string FormatYamlNumber(double value);
 
 /// `text` as a double-quoted YAML string (backslash and quote escaped).

@@ -70,11 +70,12 @@ class OutputSet {
   /// be written, a clash without `overwrite`, an output that is not a
   /// regular file) and creates the staging folder, creating the missing
   /// folders of the destination's parent: an unwritable destination fails
-  /// here, before the work. `option` names the command-line option of the
-  /// destination in messages ("--out", "--plot").
-  /// @throws io::InputError (file: the offending path, field: `option`).
+  /// here, before the work. `option` names the destination in messages (the
+  /// command line passes its option, "--out" or "--plot").
+  /// @throws io::FileExistsError for a clash without `overwrite`, else
+  /// io::InputError (file: the offending path, field: `option`).
   /// @throws std::logic_error if `files` is empty or spans several folders.
-  OutputSet(std::vector<OutputFile> files, bool overwrite, std::string option = "--out");
+  OutputSet(std::vector<OutputFile> files, bool overwrite, std::string option = "output");
   /// Not committed: removes the staging folder and every folder the set
   /// created, so that a failed run leaves no empty output folder.
   ~OutputSet();

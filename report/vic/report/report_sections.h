@@ -24,9 +24,9 @@ std::string Intervals(const std::vector<TimeInterval>& intervals);
 void ConditionTable(const std::vector<ConditionResult>& results, HtmlPage* page);
 
 /// Every figure with its caption, and a paragraph saying they were skipped
-/// when `svgs` is empty (`why`).
+/// when `svgs` is empty (the run asked for no plots).
 void Figures(const std::vector<std::string>& svgs, const std::vector<std::string>& captions,
-             const std::string& why, HtmlPage* page);
+             HtmlPage* page);
 
 /// What made the page.
 struct RunInfo {
