@@ -19,19 +19,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
 
-check=false
-case "${1:-}" in
-  --check) check=true ;;
-  "") ;;
-  -h | --help)
-    sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'
-    exit 0
-    ;;
-  *)
-    echo "docs-figures: unknown option '$1' (expected --check or nothing)" >&2
-    exit 2
-    ;;
-esac
+source scripts/check-option.sh
+parse_check_option docs-figures 18 "$@"
 
 build=${VIC_BUILD_DIR:-build}
 launcher=()
@@ -216,6 +205,27 @@ gen_design_results() {
     awk -F'\t' '
       function r(v) { return v == "null" ? "not measured" : sprintf("%.4f", v) }
       { printf "\nObjective ratios under the same limits: designed / constant %s, designed / switched %s.\n", r($1), r($2) }'
+}
+
+gen_leg_designs() {
+  # vic design --leg on the shipped URDF legs (seed 1): certification and
+  # the two objective ratios from comparison.json.
+  echo '| leg | `--leg`, `--foot` | designed certified | designed / constant | designed / switched |'
+  echo '|---|---|---|---|---|'
+  local name urdf foot json
+  while IFS=: read -r name urdf foot; do
+    run_any design --leg "$root/data/robots/$urdf" --foot "$foot" --out "legs_$foot" --quiet --no-plots >/dev/null
+    json=$work/run/legs_$foot/comparison.json
+    jq -r --arg name "$name" --arg args "data/robots/$urdf, $foot" '[$name, $args,
+        (if (.schedules[] | select(.name == "designed") | .certified) then "yes" else "**no**" end),
+        (.ratio_designed_to_constant // "null"), (.ratio_designed_to_switched // "null")] | @tsv' "$json" |
+      awk -F'\t' 'function r(v) { return v == "null" ? "not measured" : sprintf("%.4f", v) }
+        { printf "| %s | %s | %s | %s | %s |\n", $1, $2, $3, r($4), r($5) }'
+  done <<'LEGS'
+the paper's leg:paper/paper_leg.urdf:foot
+Unitree Go1, front left:go1/go1.urdf:FL_foot
+Unitree Go1, front right:go1/go1.urdf:FR_foot
+LEGS
 }
 
 gen_mujoco_check() {
@@ -444,7 +454,7 @@ gen_design_pareto() {
 }
 
 generators=(paper_verify paper_table_fit paper_derivative_bounds simulate_model simulate_model_json simulate_go1 go1_armature readme_paper_figures paper_divergence design_results
-  mujoco_check mujoco_engines mujoco_design mujoco_validation design_search_choices design_family_options design_ratio_limits design_pareto)
+  mujoco_check mujoco_engines mujoco_design mujoco_validation design_search_choices design_family_options design_ratio_limits design_pareto leg_designs)
 
 for g in "${generators[@]}"; do
   "gen_$g" >"$work/blocks/$g.md"

@@ -17,19 +17,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
 
-check=false
-case "${1:-}" in
-  --check) check=true ;;
-  "") ;;
-  -h | --help)
-    sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'
-    exit 0
-    ;;
-  *)
-    echo "performance: unknown option '$1' (expected --check or nothing)" >&2
-    exit 2
-    ;;
-esac
+source scripts/check-option.sh
+parse_check_option performance 16 "$@"
 
 build=${VIC_BUILD_DIR:-build}
 page=docs/performance.md
@@ -53,6 +42,7 @@ done
 benchmarks=(
   "BM_EvaluateDynamics|one dynamics evaluation (M, C thetad, G, foot, J, Jdot thetad)|"
   "BM_EvaluateDynamicsGeneralChain|the same on a general chain (the paper's leg, thigh joint and foot moved off its axes)|BM_EvaluateDynamics"
+  "BM_EvaluateDynamicsGeneralChainPrepared|the same on a prepared leg (its constant terms computed once), as a simulation step evaluates it|BM_EvaluateDynamicsGeneralChain"
   "BM_CoriolisMatrixChristoffel|C(theta, thetad) from Christoffel symbols (Jets; not on the hot path)|BM_EvaluateDynamics"
   "BM_ClosedLoopStepOwnModel|one closed-loop RK4 step, the controller on its own model|BM_EvaluateDynamics"
   "BM_ClosedLoopStepSharedModel|one closed-loop RK4 step, the controller sharing the plant's evaluation|BM_ClosedLoopStepOwnModel"
@@ -65,7 +55,7 @@ benchmarks=(
   "BM_ExactDecision/N:10/full:1/tight:1|exact decision of one condition, 10 harmonics, full matrices|BM_CertifyPaperRederived"
   "BM_CertifyFullRederived|certify the rederived set of a full 5-harmonic schedule over a period|BM_CertifyPaperRederived"
   "BM_TrajectoryProfilePaper|the gait's profile for the trajectory checks (IK, M_e and Mdot_e along the gait)|"
-  "BM_TrajectoryChecksPaper|Assumption 3 and Theorem 1 on that profile|BM_TrajectoryProfilePaper"
+  "BM_TrajectoryChecksPaper|Assumption 3 and Theorem 1 sampled on that profile (the fast mode)|BM_TrajectoryProfilePaper"
   "BM_ExactMinimum/N:10/full:1|the exact minimum margin of that condition|BM_ExactDecision/N:10/full:1/tight:1"
   "BM_CertifyC2WithEnclosure/N:5|certify C2 of a full 5-harmonic schedule, its worst margin's enclosure refined to 1e-9 relative|"
   "BM_CertifyC2WithEnclosure/N:64|the same at 64 harmonics (the exact path's limit)|BM_CertifyC2WithEnclosure/N:5"
@@ -89,7 +79,7 @@ commands=(
   "one default design, seed 1, 2 threads|vic design --quiet --no-plots --out \$T/design"
   "verify the designed schedule|vic verify \$T/design/schedule.yaml"
   "verify it, every condition decided exactly|vic verify --exact \$T/design/schedule.yaml"
-  "verify it, Assumption 3 and Theorem 1 for all t|vic verify --all-t \$T/design/schedule.yaml"
+  "verify it, Assumption 3 and Theorem 1 sampled (the fast mode)|vic verify --sampled \$T/design/schedule.yaml"
   "simulate the Go1 leg on uneven ground (1.6 s)|vic simulate data/go1_ground.yaml --no-plots --out \$T/go1"
   "a Pareto sweep of 8 force limits|vic design --quiet --no-plots --pareto 8 --out \$T/pareto"
 )
