@@ -13,7 +13,7 @@
 # What CI's run (this script without --all) leaves out, and why: one whole
 # design of the reduced test problem takes about 3 min here under these
 # sanitizers, and a few tests run many of them.
-#   - The 15 tests labelled whole_design (tests/test_labels.cmake: Design.*,
+#   - The 20 tests labelled whole_design (tests/test_labels.cmake: Design.*,
 #     SearchScreening.*, Search.NeverLosesItsFeasibleStartAndEndsFeasible once per gradient
 #     method, three DesignCli tests, among them the Pareto sweep, and
 #     SweepParetoFronts.*): 1.5 to
@@ -23,6 +23,15 @@
 #     reduced problem whole, with its plots, and the optimiser-adapter,
 #     objective, gradient, certifier, acceptance and export tests run its
 #     parts.
+#   - The 3 tests labelled slow_instrumented: 2 to 6 s each in the release
+#     build, 5 to 10 min each here. TrajectoryCertifier's knee-back and
+#     worst-margin tests decide Assumption 3 for all t by interval
+#     arithmetic, which these sanitizers slow about 200 times; the same
+#     enclosures and tube checks run instrumented in InertiaEnclosure.* (the
+#     knee-back legs among them) and the other TrajectoryCertifier tests.
+#     VerifyCli's progress test verifies a 4000 s horizon to see progress
+#     lines; its callback runs after each verdict of every instrumented
+#     `vic verify` without --quiet, and prints in those that pass a second.
 #   - OutputCli.AKilledDesignLeavesNothingOrTheCompleteSet (SIGKILL; 12 min
 #     here even at one moment). A killed process runs nothing after the
 #     signal that a sanitizer could check; the instrumented code it runs is
@@ -50,7 +59,7 @@ if [ "${1:-}" = "--all" ]; then
   shift
   subset=()
 else
-  subset=(-LE whole_design -E '^OutputCli[.]AKilledDesignLeavesNothingOrTheCompleteSet$')
+  subset=(-LE 'whole_design|slow_instrumented' -E '^OutputCli[.]AKilledDesignLeavesNothingOrTheCompleteSet$')
   export VIC_TEST_KILL_MOMENTS=0.9
 fi
 scripts/setup.sh

@@ -33,22 +33,36 @@ set(whole_design_patterns
     "report_browser_test:^DesignReport[.]ShowsTheVerdictRatiosAndEveryPlotAndEmbedsTheFilesData$"
     "design_engines_test:^DesignEngines[.]")
 
-foreach(entry IN LISTS whole_design_patterns)
-  string(FIND "${entry}" ":" colon)
-  string(SUBSTRING "${entry}" 0 ${colon} executable)
-  math(EXPR after "${colon} + 1")
-  string(SUBSTRING "${entry}" ${after} -1 pattern)
-  if(NOT DEFINED ${executable}_TESTS)
-    continue()
-  endif()
-  set(matched ${${executable}_TESTS})
-  list(FILTER matched INCLUDE REGEX "${pattern}")
-  if(NOT matched)
-    message(SEND_ERROR "tests/test_labels.cmake: no test of ${executable} matches ${pattern}")
-  else()
-    set_tests_properties(${matched} PROPERTIES LABELS whole_design)
-  endif()
-endforeach()
+# slow_instrumented: tests of a few seconds in the release build that take
+# 5 to 10 minutes each under AddressSanitizer (about 200 times slower: the
+# interval arithmetic of the all-t certifier at -O1 with every access
+# checked), so scripts/sanitize.sh leaves them out too. The same code runs
+# instrumented in the faster tests beside them (its header names them).
+set(slow_instrumented_patterns
+    "trajectory_certifier_test:^TrajectoryCertifier[.]Assumption3OnAKneeBackGeneralChainIsDecidedForAllT$"
+    "trajectory_certifier_test:^TrajectoryCertifier[.]Assumption3WorstMarginEnclosuresHoldTheTrueMinimumNarrowly$"
+    "verify_cli_test:^VerifyCli[.]ALongRunShowsProgressOnStderrOnlyAndQuietSilencesIt$")
+
+function(label_tests label)
+  foreach(entry IN LISTS ARGN)
+    string(FIND "${entry}" ":" colon)
+    string(SUBSTRING "${entry}" 0 ${colon} executable)
+    math(EXPR after "${colon} + 1")
+    string(SUBSTRING "${entry}" ${after} -1 pattern)
+    if(NOT DEFINED ${executable}_TESTS)
+      continue()
+    endif()
+    set(matched ${${executable}_TESTS})
+    list(FILTER matched INCLUDE REGEX "${pattern}")
+    if(NOT matched)
+      message(SEND_ERROR "tests/test_labels.cmake: no test of ${executable} matches ${pattern}")
+    else()
+      set_tests_properties(${matched} PROPERTIES LABELS ${label})
+    endif()
+  endforeach()
+endfunction()
+label_tests(whole_design ${whole_design_patterns})
+label_tests(slow_instrumented ${slow_instrumented_patterns})
 
 # browser: the tests that render a report in headless chromium (skipped with
 # a message when chromium is absent, except in CI, where they fail:
