@@ -33,6 +33,13 @@ void BM_EvaluateDynamicsGeneralChainPrepared(benchmark::State& state) {
 }
 BENCHMARK(BM_EvaluateDynamicsGeneralChainPrepared);
 
+// A chain whose turns are full matrices (bench_legs.h), prepared.
+void BM_EvaluateDynamicsTiltedChainPrepared(benchmark::State& state) {
+  const vic::LegModel leg = vic::bench::TiltedChainPaperLeg();
+  DynamicsBenchmark(state, vic::PreparedLeg(leg));
+}
+BENCHMARK(BM_EvaluateDynamicsTiltedChainPrepared);
+
 void BM_CoriolisMatrixChristoffel(benchmark::State& state) {
   const vic::LegModel leg = vic::PaperLeg();
   vic::Vector3d theta(0.1, 0.6, 1.2), thetad(0.5, -1.0, 2.0);

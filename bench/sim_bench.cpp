@@ -17,13 +17,13 @@ using vic::sim::State;
 // three further stage evaluations, each of which evaluates plant and
 // controller (continuous control); k1's time inputs come from the previous
 // step's last stage, as in the loop between phase switches.
-// `general`: the plant and the controller's model on a general chain
-// (bench_legs.h), against the paper chain's closed form.
-void StepBenchmark(benchmark::State& state, bool share, bool general = false) {
+// `leg`: the plant and the controller's model, if not the paper's leg (a
+// general chain of bench_legs.h, against the paper chain's closed form).
+void StepBenchmark(benchmark::State& state, bool share, const vic::LegModel* leg = nullptr) {
   Scenario s = vic::sim::PaperScenario(true);
   s.controller.share_plant_model = share;
-  if (general) {
-    s.plant = vic::bench::GeneralChainPaperLeg();
+  if (leg) {
+    s.plant = *leg;
     s.controller_model = s.plant;
   }
   ClosedLoop<double> loop(s, s.schedule);
@@ -43,10 +43,18 @@ void StepBenchmark(benchmark::State& state, bool share, bool general = false) {
 
 void BM_ClosedLoopStepOwnModel(benchmark::State& state) { StepBenchmark(state, false); }
 void BM_ClosedLoopStepSharedModel(benchmark::State& state) { StepBenchmark(state, true); }
-void BM_ClosedLoopStepGeneralChain(benchmark::State& state) { StepBenchmark(state, false, true); }
+void BM_ClosedLoopStepGeneralChain(benchmark::State& state) {
+  const vic::LegModel leg = vic::bench::GeneralChainPaperLeg();
+  StepBenchmark(state, false, &leg);
+}
+void BM_ClosedLoopStepTiltedChain(benchmark::State& state) {
+  const vic::LegModel leg = vic::bench::TiltedChainPaperLeg();
+  StepBenchmark(state, false, &leg);
+}
 BENCHMARK(BM_ClosedLoopStepOwnModel);
 BENCHMARK(BM_ClosedLoopStepSharedModel);
 BENCHMARK(BM_ClosedLoopStepGeneralChain);
+BENCHMARK(BM_ClosedLoopStepTiltedChain);
 
 void BM_SimulateOneSecond(benchmark::State& state) {
   Scenario s = vic::sim::PaperScenario(true);

@@ -41,12 +41,14 @@ done
 # it is compared with (empty: none). The one list of what the page names.
 benchmarks=(
   "BM_EvaluateDynamics|one dynamics evaluation (M, C thetad, G, foot, J, Jdot thetad)|"
-  "BM_EvaluateDynamicsGeneralChain|the same on a general chain (the paper's leg, thigh joint and foot moved off its axes)|BM_EvaluateDynamics"
+  "BM_EvaluateDynamicsGeneralChain|the same on a general chain (the paper's leg, thigh joint and foot moved off its axes; axes x, y, y as in the URDFs of data/robots/)|BM_EvaluateDynamics"
   "BM_EvaluateDynamicsGeneralChainPrepared|the same on a prepared leg (its constant terms computed once), as a simulation step evaluates it|BM_EvaluateDynamicsGeneralChain"
+  "BM_EvaluateDynamicsTiltedChainPrepared|the same, prepared, with the thigh joint's frame and the knee's axis tilted (every turn a full matrix)|BM_EvaluateDynamicsGeneralChainPrepared"
   "BM_CoriolisMatrixChristoffel|C(theta, thetad) from Christoffel symbols (Jets; not on the hot path)|BM_EvaluateDynamics"
   "BM_ClosedLoopStepOwnModel|one closed-loop RK4 step, the controller on its own model|BM_EvaluateDynamics"
   "BM_ClosedLoopStepSharedModel|one closed-loop RK4 step, the controller sharing the plant's evaluation|BM_ClosedLoopStepOwnModel"
   "BM_ClosedLoopStepGeneralChain|one closed-loop RK4 step on that general chain, the controller on its own model|BM_ClosedLoopStepOwnModel"
+  "BM_ClosedLoopStepTiltedChain|the same on the tilted chain|BM_ClosedLoopStepOwnModel"
   "BM_SimulateOneSecond/0|one second of the paper's free scenario at 1e-4 s, metrics only|BM_ClosedLoopStepOwnModel"
   "BM_PreparedMarginPaperC2|one condition margin, the paper's C2|BM_EvaluateDynamics"
   "BM_PreparedMarginFullC4|one condition margin, a 5-harmonic full C4|BM_PreparedMarginPaperC2"

@@ -11,6 +11,7 @@
 
 #include "leg_dynamics_test_support.h"
 #include "vic/leg_dynamics.h"
+#include "vic/leg_dynamics_impl.h"
 #include "vic/leg_model.h"
 
 namespace vic {
@@ -102,6 +103,59 @@ TYPED_TEST(GeneralChainOnScalar, PreparedLegGivesTheLegsOwnBits) {
       }
     }
   }
+}
+
+TYPED_TEST(GeneralChainOnScalar, AlignedTurnsGiveTheMatrixPathsNumbers) {
+  // On an x-y-y chain with unrotated origins the general chain builds its
+  // turns as rotations about coordinate axes (ChainShape::aligned_axis);
+  // they must give the numbers of the full turn matrices, value and lanes,
+  // with the axes' signs as a mirrored or knee-reversed URDF writes them.
+  using T = TypeParam;
+  constexpr int kLanes = ScalarCase<T>::kLanes;
+  LegModel base = OffsetFullInertiaLeg();
+  base.joint[1].origin_xyz_m = Vector3d(0.02, -0.12, 0.01);
+  base.joint[2].origin_xyz_m = Vector3d(0.01, 0.015, -0.30);
+  base.foot_m = Vector3d(0.03, 0.01, -0.26);
+  for (const Vector3d& signs : {Vector3d(1, 1, 1), Vector3d(-1, 1, -1), Vector3d(1, -1, -1)}) {
+    LegModel leg = base;
+    for (int i = 0; i < 3; ++i) leg.joint[i].axis *= signs[i];
+    UpdateChainShape(&leg);
+    ASSERT_FALSE(leg.chain.paper);
+    ASSERT_TRUE((leg.chain.aligned_axis == std::array<int, 3>{0, 1, 1}));
+    const internal::GeneralChainConstants k = internal::ComputeGeneralChainConstants(leg);
+    StateSampler sampler(53);
+    for (int n = 0; n < kSamples; ++n) {
+      const State st = sampler.Next();
+      const Vec3<T> q = ScalarCase<T>::Lift(st.theta, &sampler.rng());
+      const Vec3<T> qd = ScalarCase<T>::Lift(st.thetad, &sampler.rng());
+      T sn[3], cs[3];
+      internal::SinCosOf(q, sn, cs);
+      DynamicsTerms<T> a, b;
+      internal::EvaluateGeneralDynamics(leg, k, sn, cs, qd, &a, internal::TurnPath::kFastest);
+      internal::EvaluateGeneralDynamics(leg, k, sn, cs, qd, &b, internal::TurnPath::kMatrices);
+      const double m = Part(b.M, -1).norm(), w2 = st.thetad.squaredNorm(), L = 0.6;
+      for (int part = -1; part < kLanes; ++part) {
+        const double lane = part < 0 ? 1.0 : 1.0 + w2;
+        EXPECT_TRUE(Near(Part(a.M, part), Part(b.M, part), m * lane, kRoundOffRelTol));
+        EXPECT_TRUE(Near(Part(a.coriolis, part), Part(b.coriolis, part), m * (1.0 + w2) * lane,
+                         kRoundOffRelTol));
+        EXPECT_TRUE(Near(Part(a.gravity, part), Part(b.gravity, part),
+                         (Part(b.gravity, -1).norm() + m) * lane, kRoundOffRelTol));
+        EXPECT_TRUE(Near(Part(a.foot_H, part), Part(b.foot_H, part), L * lane, kRoundOffRelTol));
+        EXPECT_TRUE(Near(Part(a.foot_velocity_H, part), Part(b.foot_velocity_H, part),
+                         L * (1.0 + w2) * lane, kRoundOffRelTol));
+        EXPECT_TRUE(Near(Part(a.J, part), Part(b.J, part), L * lane, kRoundOffRelTol));
+        EXPECT_TRUE(Near(Part(a.Jdot_thetadot, part), Part(b.Jdot_thetadot, part),
+                         L * (1.0 + w2) * lane, kRoundOffRelTol));
+      }
+    }
+  }
+  // A rotated origin or a tilted axis leaves the joint to the matrices.
+  LegModel tilted = base;
+  tilted.joint[1].origin_rpy_rad = Vector3d(0.0, 0.0, 1e-9);
+  tilted.joint[2].axis = Vector3d(0.0, 1.0, 1e-9).normalized();
+  UpdateChainShape(&tilted);
+  EXPECT_EQ(tilted.chain.aligned_axis, (std::array<int, 3>{0, -1, -1}));
 }
 
 TEST(GeneralChain, ArmatureAddsToTheDiagonalOfMAndToInverseDynamics) {

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <random>
 #include <string>
@@ -154,6 +155,8 @@ TEST(UrdfLeg, Go1FrontLeftAndFrontRightAreAMirroredPair) {
   LegModel fl = LoadUrdfLeg(kGo1, Foot("FL_foot"));
   EXPECT_TRUE(fr.chain.paper);
   EXPECT_FALSE(fl.chain.paper) << "FL's thigh joint is at +y: the general chain";
+  EXPECT_EQ(fl.chain.aligned_axis, (std::array<int, 3>{0, 1, 1}))
+      << "axes x, y, y and unrotated joint frames: the general chain's turns about coordinate axes";
   // Unitree's file mirrors every body but the calf, which both legs share
   // as written (centre of mass at y = +0.001408 m in both): mirror FL's
   // merged calf (the foot on it is symmetric) to make the pair exact.

@@ -20,7 +20,16 @@
 // with thetadd = 0 and no gravity; link 0 turns about a fixed axis and so
 // adds nothing to C thetad. Vectors go back to C through joint 0's turn.
 // Nothing allocates; every size is fixed.
+//
+// One body of code serves two kinds of chain: any chain, with each turn a
+// full matrix and each axis a vector, and an aligned x-y-y chain (axes
+// +-x, +-y, +-y, joint frames not rotated: the quadruped URDFs of
+// data/robots/), with each turn a rotation about a coordinate axis and each
+// axis a compile-time unit vector (AxisTurn, UnitAxis), so that products
+// with their known zeros and ones are not computed. The tests compare the
+// two kinds on the same leg (general_chain_test.cpp).
 
+#include <array>
 #include <utility>
 
 #include "vic/leg_dynamics.h"
@@ -106,6 +115,51 @@ M3<T> JointTurn(const ChainShape& ch, int i, const T& s, const T& c) {
   return R;
 }
 
+/// The same turn when the joint's origin is not rotated and its axis is
+/// +-e_K (ChainShape::aligned_axis): a rotation about coordinate axis K by
+/// the angle whose sine is s and cosine c. Its
+/// products with a vector take 4 multiplications instead of 9, and
+/// building it takes none: most legs' chains are of this kind (hip roll
+/// about x, hip pitch and knee about y).
+template <int K, typename T>
+struct AxisTurn {
+  T s, c;
+};
+
+// Apply and ApplyTranspose of a turn about x, y or z: of the coordinates
+// (p, q) = (y, z), (z, x), (x, y) in turn, (c p - s q, s p + c q).
+template <int K, typename T, typename B>
+V3<ProductOf<T, B>> Apply(const AxisTurn<K, T>& R, const V3<B>& x) {
+  using P = ProductOf<T, B>;
+  if constexpr (K == 0) {
+    return {P(x.x), R.c * x.y - R.s * x.z, R.s * x.y + R.c * x.z};
+  } else if constexpr (K == 1) {
+    return {R.c * x.x + R.s * x.z, P(x.y), R.c * x.z - R.s * x.x};
+  } else {
+    return {R.c * x.x - R.s * x.y, R.s * x.x + R.c * x.y, P(x.z)};
+  }
+}
+template <int K, typename T, typename B>
+V3<ProductOf<T, B>> ApplyTranspose(const AxisTurn<K, T>& R, const V3<B>& x) {
+  return Apply(AxisTurn<K, T>{-R.s, R.c}, x);
+}
+
+/// R^T z: the parent frame's z axis in the turned frame (R's last row).
+template <typename T>
+V3<T> ParentZ(const M3<T>& R) {
+  return {R.m[2], R.m[5], R.m[8]};
+}
+template <int K, typename T>
+V3<T> ParentZ(const AxisTurn<K, T>& R) {
+  if constexpr (K == 0) {
+    return {T(0.0), R.s, R.c};
+  } else if constexpr (K == 1) {
+    return {-R.s, T(0.0), R.c};
+  } else {
+    return {T(0.0), T(0.0), T(1.0)};
+  }
+}
+
 /// Acceleration of a point at r from a body origin accelerating at a0 on a
 /// body turning at w (|w|^2 = ww) with angular acceleration wd:
 /// a0 + wd x r + w x (w x r), the last term as w (w . r) - ww r.
@@ -113,6 +167,83 @@ template <typename T>
 inline V3<T> PointAcceleration(const V3<T>& a0, const V3<T>& w, const T& ww, const V3<T>& wd,
                                const V3<T>& r) {
   return a0 + Cross(wd, r) + Scale(Dot(w, r), w) - Scale(ww, r);
+}
+
+/// e_K, a joint axis known at compile time (a joint of an aligned chain,
+/// its sign taken out: EvaluateGeneralDynamics). Products with it pick or
+/// swap entries instead of multiplying.
+template <int K>
+struct UnitAxis {};
+
+template <int K>
+V3<double> AsV3(UnitAxis<K>) {
+  return {K == 0 ? 1.0 : 0.0, K == 1 ? 1.0 : 0.0, K == 2 ? 1.0 : 0.0};
+}
+template <int K, typename B>
+const B& Entry(const V3<B>& v) {
+  if constexpr (K == 0) {
+    return v.x;
+  } else if constexpr (K == 1) {
+    return v.y;
+  } else {
+    return v.z;
+  }
+}
+template <int K, typename B>
+B Dot(UnitAxis<K>, const V3<B>& v) {
+  return Entry<K>(v);
+}
+template <int K, typename B>
+B Dot(const V3<B>& v, UnitAxis<K>) {
+  return Entry<K>(v);
+}
+/// e_K x v.
+template <int K, typename B>
+V3<B> Cross(UnitAxis<K>, const V3<B>& v) {
+  if constexpr (K == 0) {
+    return {B(0.0), -v.z, v.y};
+  } else if constexpr (K == 1) {
+    return {v.z, B(0.0), -v.x};
+  } else {
+    return {-v.y, v.x, B(0.0)};
+  }
+}
+/// v x e_K.
+template <int K, typename B>
+V3<B> Cross(const V3<B>& v, UnitAxis<K>) {
+  if constexpr (K == 0) {
+    return {B(0.0), v.z, -v.y};
+  } else if constexpr (K == 1) {
+    return {-v.z, B(0.0), v.x};
+  } else {
+    return {v.y, -v.x, B(0.0)};
+  }
+}
+template <typename S, int K>
+V3<S> Scale(const S& s, UnitAxis<K>) {
+  return {K == 0 ? s : S(0.0), K == 1 ? s : S(0.0), K == 2 ? s : S(0.0)};
+}
+/// A e_K: column K of A.
+template <typename A, int K>
+V3<A> Apply(const M3<A>& R, UnitAxis<K>) {
+  return {R.m[3 * K], R.m[3 * K + 1], R.m[3 * K + 2]};
+}
+/// A turn about e_K leaves e_K where it is; other axes go through the turn.
+template <int K, typename T, int J>
+auto Apply(const AxisTurn<K, T>& R, UnitAxis<J> a) {
+  if constexpr (J == K) {
+    return a;
+  } else {
+    return Apply(R, AsV3(a));
+  }
+}
+template <int K, typename T, int J>
+auto ApplyTranspose(const AxisTurn<K, T>& R, UnitAxis<J> a) {
+  if constexpr (J == K) {
+    return a;
+  } else {
+    return ApplyTranspose(R, AsV3(a));
+  }
 }
 
 /// The terms below that depend on the leg alone (GeneralChainConstants).
@@ -133,29 +264,42 @@ inline GeneralChainConstants ComputeGeneralChainConstants(const LegModel& leg) {
   return k;
 }
 
-/// `k` is ComputeGeneralChainConstants(leg).
-template <typename T>
-void EvaluateGeneralDynamics(const LegModel& leg, const GeneralChainConstants& k, const T sn[3],
-                             const T cs[3], const Vec3<T>& thetad, DynamicsTerms<T>* out) {
-  const ChainShape& ch = leg.chain;
+/// The axes the dynamics use: u_k, joint k's axis in link k's frame, and
+/// a_1, a_2', joints 1's and 2's in their parents' frames (the latter
+/// turned by Q1 into P below); each a V3<double> or a UnitAxis.
+template <typename U0, typename U1, typename U2, typename A1, typename A2>
+struct ChainAxes {
+  U0 u0;
+  U1 u1;
+  U2 u2;
+  A1 a1;
+  A2 a2_in_link1;
+};
+
+/// The dynamics with the joints' turns and axes given: R0 is frame P in C,
+/// Q1 link 1 in P, E2 link 2 in link 1, each an M3 or an AxisTurn; `ax`
+/// their axes (ChainAxes). Every quantity is computed in the same order on
+/// every kind, so the kinds differ only in the products that are known to
+/// be 0 or 1.
+template <typename T, typename Turn0, typename Turn1, typename Turn2, typename Axes>
+void GeneralDynamicsWithTurns(const LegModel& leg, const GeneralChainConstants& k, const Turn0& R0,
+                              const Turn1& Q1, const Turn2& E2, const Axes& ax,
+                              const Vec3<T>& thetad, DynamicsTerms<T>* out) {
   const LinkInertia& L1 = leg.link[1];
   const LinkInertia& L2 = leg.link[2];
-  const V3<double> u0 = AsV3(leg.joint[0].axis);
-  const V3<double> u1 = AsV3(leg.joint[1].axis);
-  const V3<double> u2 = AsV3(leg.joint[2].axis);
-  const V3<double> a1 = AsV3(ch.axis_in_parent[1]);  // joint 1's axis in P
+  const auto& u0 = ax.u0;
+  const auto& u1 = ax.u1;
+  const auto& u2 = ax.u2;
+  const auto& a1 = ax.a1;  // joint 1's axis in P
   const V3<double> p1 = AsV3(leg.joint[1].origin_xyz_m);
   const M3<double> I1 = AsM3(L1.inertia_kgm2), I2 = AsM3(L2.inertia_kgm2);
-  const M3<T> R0 = JointTurn(ch, 0, sn[0], cs[0]);  // P in C
-  const M3<T> Q1 = JointTurn(ch, 1, sn[1], cs[1]);  // link 1 in P
-  const M3<T> E2 = JointTurn(ch, 2, sn[2], cs[2]);  // link 2 in link 1
 
   // The joint axes in the frames of links 1 and 2 (b_ki above; b_kk = u_k).
   const V3<T> b10 = ApplyTranspose(Q1, u0);
   const V3<T> b20 = ApplyTranspose(E2, b10);
-  const V3<T> b21 = ApplyTranspose(E2, u1);
+  const auto b21 = ApplyTranspose(E2, u1);
   // Geometry in P: joint 2's axis and origin, centres of mass, foot.
-  const V3<T> a2 = Apply(Q1, AsV3(ch.axis_in_parent[2]));
+  const auto a2 = Apply(Q1, ax.a2_in_link1);
   const V3<T> d12 = Apply(Q1, AsV3(leg.joint[2].origin_xyz_m));  // o2 - o1
   const V3<T> r1 = Apply(Q1, AsV3(L1.com_m));                    // c1 - o1
   const V3<T> r2 = Apply(Q1, Apply(E2, AsV3(L2.com_m)));         // c2 - o2
@@ -175,7 +319,7 @@ void EvaluateGeneralDynamics(const LegModel& leg, const GeneralChainConstants& k
   // M: rotational terms in the links' frames, then translational ones.
   const V3<T> g10 = Apply(I1, b10);
   const V3<T> g20 = Apply(I2, b20);
-  const V3<T> g21 = Apply(I2, b21);
+  const auto g21 = Apply(I2, b21);
   const T M00 = k.m00_link0 + Dot(b10, g10) + Dot(b20, g20) + m1 * Dot(v10, v10) +
                 m2 * Dot(v20, v20) + leg.joint[0].armature_kgm2;
   const T M01 = Dot(u1, g10) + Dot(b21, g20) + m1 * Dot(v10, v11) + m2 * Dot(v20, v21);
@@ -186,7 +330,7 @@ void EvaluateGeneralDynamics(const LegModel& leg, const GeneralChainConstants& k
   const T M22 = k.m22_link2 + m2 * Dot(v22, v22) + leg.joint[2].armature_kgm2;
 
   // G: z of frame C in P is R0's last row.
-  const V3<T> z{R0.m[2], R0.m[5], R0.m[8]};
+  const V3<T> z = ParentZ(R0);
   const V3<T> G =
       Scale(kGravity_m_per_s2, V3<T>{Dot(z, AsV3(k.m0_v00) + Scale(m1, v10) + Scale(m2, v20)),
                                      Dot(z, Scale(m1, v11) + Scale(m2, v21)), m2 * Dot(z, v22)});
@@ -231,6 +375,46 @@ void EvaluateGeneralDynamics(const LegModel& leg, const GeneralChainConstants& k
   out->J << J0.x, J1.x, J2.x, J0.y, J1.y, J2.y, J0.z, J1.z, J2.z;
   out->Jdot_thetadot = ToEigen(Apply(R0, a_foot));
   out->foot_velocity_H = ToEigen(foot_velocity);
+}
+
+/// Which turns EvaluateGeneralDynamics builds: the cheapest the chain
+/// allows, or the full matrices on any chain (the tests compare the two).
+enum class TurnPath { kFastest, kMatrices };
+
+/// `k` is ComputeGeneralChainConstants(leg).
+template <typename T>
+void EvaluateGeneralDynamics(const LegModel& leg, const GeneralChainConstants& k, const T sn[3],
+                             const T cs[3], const Vec3<T>& thetad, DynamicsTerms<T>* out,
+                             TurnPath path = TurnPath::kFastest) {
+  const ChainShape& ch = leg.chain;
+  if (path == TurnPath::kFastest && ch.aligned_axis == std::array<int, 3>{0, 1, 1}) {
+    // Joint i about -e_K by theta is joint i about e_K by -theta: evaluate
+    // with every axis +e_K at the sign-flipped angles and rates, then flip
+    // each joint's rows and columns back (exact: products with +-1).
+    const std::array<double, 3>& sg = ch.aligned_sign;
+    GeneralChainConstants kp = k;
+    kp.m0_v00 *= sg[0];
+    const Vec3<T> qd(sg[0] * thetad[0], sg[1] * thetad[1], sg[2] * thetad[2]);
+    GeneralDynamicsWithTurns(
+        leg, kp, AxisTurn<0, T>{sg[0] * sn[0], cs[0]}, AxisTurn<1, T>{sg[1] * sn[1], cs[1]},
+        AxisTurn<1, T>{sg[2] * sn[2], cs[2]},
+        ChainAxes<UnitAxis<0>, UnitAxis<1>, UnitAxis<1>, UnitAxis<1>, UnitAxis<1>>{}, qd, out);
+    if (sg == std::array<double, 3>{1.0, 1.0, 1.0}) return;
+    for (int i = 0; i < 3; ++i) {
+      out->coriolis[i] *= sg[i];
+      out->gravity[i] *= sg[i];
+      for (int j = 0; j < 3; ++j) {
+        out->J(j, i) *= sg[i];
+        out->M(i, j) *= sg[i] * sg[j];
+      }
+    }
+    return;
+  }
+  const ChainAxes<V3<double>, V3<double>, V3<double>, V3<double>, V3<double>> axes{
+      AsV3(leg.joint[0].axis), AsV3(leg.joint[1].axis), AsV3(leg.joint[2].axis),
+      AsV3(ch.axis_in_parent[1]), AsV3(ch.axis_in_parent[2])};
+  GeneralDynamicsWithTurns(leg, k, JointTurn(ch, 0, sn[0], cs[0]), JointTurn(ch, 1, sn[1], cs[1]),
+                           JointTurn(ch, 2, sn[2], cs[2]), axes, thetad, out);
 }
 
 }  // namespace internal

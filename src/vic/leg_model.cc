@@ -68,6 +68,13 @@ ChainShape ComputeChainShape(const LegModel& leg) {
     s.turn_fixed[i] = s.axis_in_parent[i] * a.transpose();
     s.turn_cos[i] = F - s.turn_fixed[i];
     s.turn_sin[i] = F * cross;
+    for (int axis = 0; axis < 3; ++axis) {
+      if (j[i].origin_rpy_rad.isZero(0.0) && std::abs(a[axis]) == 1.0 && a[(axis + 1) % 3] == 0.0 &&
+          a[(axis + 2) % 3] == 0.0) {
+        s.aligned_axis[i] = axis;
+        s.aligned_sign[i] = a[axis];
+      }
+    }
   }
   return s;
 }

@@ -86,10 +86,17 @@ struct ChainShape {
   std::array<Matrix3d, 3> turn_sin{Matrix3d::Zero(), Matrix3d::Zero(), Matrix3d::Zero()};
   /// fixed_rotation[i] * axis: joint i's axis in link i-1's frame (unitless).
   std::array<Vector3d, 3> axis_in_parent{Vector3d::UnitX(), Vector3d::UnitX(), Vector3d::UnitX()};
+  /// K (0, 1, 2 for x, y, z) when joint i's origin is not rotated and its
+  /// axis is aligned_sign[i] e_K exactly, else -1: its turn is then a
+  /// rotation about a coordinate axis, which the general chain's dynamics
+  /// apply in fewer operations (an x-y-y chain: most legs' URDFs).
+  std::array<int, 3> aligned_axis{-1, -1, -1};
+  std::array<double, 3> aligned_sign{1.0, 1.0, 1.0};
   bool operator==(const ChainShape& o) const {
     return paper == o.paper && segment_length_m == o.segment_length_m &&
            fixed_rotation == o.fixed_rotation && turn_fixed == o.turn_fixed &&
-           turn_cos == o.turn_cos && turn_sin == o.turn_sin && axis_in_parent == o.axis_in_parent;
+           turn_cos == o.turn_cos && turn_sin == o.turn_sin && axis_in_parent == o.axis_in_parent &&
+           aligned_axis == o.aligned_axis && aligned_sign == o.aligned_sign;
   }
 };
 
