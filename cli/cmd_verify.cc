@@ -407,7 +407,8 @@ void RegisterVerifyCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--horizon", args->horizon_s,
                   "checked span [0, S] in s (default 0: one schedule period; the common period "
-                  "with the gait for Assumption 3)")
+                  "with the gait for Assumption 3, one gait period for Theorem 1, to which a "
+                  "longer S is cut)")
       ->capture_default_str();
   cmd->add_flag("--json", args->json, "print one JSON object instead of the report");
   CLI::Option* plot = cmd->add_option("--plot", args->plot_file,

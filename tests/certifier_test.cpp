@@ -564,17 +564,24 @@ TEST(SampledChecks, NeverPassWithoutSamplesAndRefuseHorizonsBeyondTheLimit) {
     EXPECT_NE(why.find("Assumption 3"), std::string::npos) << why;
     EXPECT_NE(why.find("limit"), std::string::npos) << why;
   }
+  // A horizon that covers a common period is cut to it (PeriodicSpan): the
+  // margins repeat. Periods 0.7001 s and 1 s have none within the search,
+  // so there the whole horizon asked for is Assumption 3's to sample.
   CertifierOptions o;
   o.horizon_s = 1e19;
+  ImpedanceSchedule odd = PaperSchedule();
+  odd.omega_rad_per_s = 2.0 * M_PI / 0.7001;
   for (bool all_t : {false, true}) {
     o.certify_trajectory = all_t;
-    EXPECT_THROW(CheckTheorem1(0.01 * Matrix3d::Identity(), p, o), std::invalid_argument);
-    EXPECT_THROW(CheckAssumption3(PaperSchedule(), p, false, o), std::invalid_argument);
+    EXPECT_EQ(CheckTheorem1(0.01 * Matrix3d::Identity(), p, o).horizon_s, 1.0);
+    EXPECT_EQ(CheckAssumption3(PaperSchedule(), p, false, o).horizon_s, 4.0);
+    EXPECT_THROW(CheckAssumption3(odd, p, false, o), std::invalid_argument);
   }
   VerifyOptions v;
   v.certifier = o;
   std::string why;
-  EXPECT_FALSE(CheckVerifyWork(PaperSchedule(), GaitParameters{}, v, &why));
+  EXPECT_TRUE(CheckVerifyWork(PaperSchedule(), GaitParameters{}, v, &why)) << why;
+  EXPECT_FALSE(CheckVerifyWork(odd, GaitParameters{}, v, &why));
   EXPECT_NE(why.find("the horizon asked for"), std::string::npos) << why;
   // Within the limits: the paper's defaults pass the estimate and sample.
   EXPECT_TRUE(CheckVerifyWork(PaperSchedule(), GaitParameters{}, VerifyOptions{}, &why)) << why;

@@ -321,7 +321,12 @@ TEST_F(VerifyCli, AScheduleOrHorizonThatWouldSampleNothingIsNeverCertified) {
     EXPECT_NE(r.err.find("Assumption 3"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("limit"), std::string::npos) << r.err;
   }
-  const RunResult r = Verify(Write("good.yaml", kGoodSchedule) + " --horizon 1e19");
+  // A horizon is cut to one common period when it covers one; a schedule
+  // of period 0.7001 s has none with the 1 s gait, so all of 1e19 s would
+  // be Assumption 3's to sample.
+  std::string odd = kGoodSchedule;
+  odd.replace(odd.find("period_s: 1"), 11, "period_s: 0.7001");
+  const RunResult r = Verify(Write("odd.yaml", odd) + " --horizon 1e19");
   EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
   EXPECT_NE(r.err.find("--horizon"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("limit"), std::string::npos) << r.err;
@@ -339,15 +344,20 @@ TEST_F(VerifyCli, AGaitPeriodBeyondTheLimitIsRefused) {
   EXPECT_NE(r.err.find("limit"), std::string::npos) << r.err;
 }
 
-// A long verify (the 4e6 samples of Assumption 3 and Theorem 1 over a
-// horizon of 4000 s: about 2 s) reports each verdict decided after its
-// first second on stderr; stdout holds the JSON object alone, the same as
-// with --quiet, which prints nothing on stderr.
+// A long verify reports each verdict decided after its first second on
+// stderr; stdout holds the JSON object alone, the same as with --quiet,
+// which prints nothing on stderr. The long run: a schedule of period
+// 0.7001 s has no period in common with the 1 s gait, so Assumption 3 is
+// checked over the whole 4000 s asked for (about 2 s here), and is
+// inconclusive, since that covers no common period.
 TEST_F(VerifyCli, ALongRunShowsProgressOnStderrOnlyAndQuietSilencesIt) {
+  std::string text = kGoodSchedule;
+  text.replace(text.find("period_s: 1"), 11, "period_s: 0.7001");
+  const std::string schedule = Write("odd.yaml", text);
   const auto t0 = std::chrono::steady_clock::now();
-  const RunResult r = Verify("--horizon 4000 --json");
+  const RunResult r = Verify(schedule + " --horizon 4000 --json");
   const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_EQ(r.exit_code, 1) << r.err;  // the paper's schedule violates C4
+  EXPECT_EQ(r.exit_code, 3) << r.err;
   nlohmann::json parsed;
   EXPECT_NO_THROW(parsed = nlohmann::json::parse(r.out)) << r.out;
   EXPECT_TRUE(parsed.contains("conditions")) << r.out;
@@ -367,10 +377,29 @@ TEST_F(VerifyCli, ALongRunShowsProgressOnStderrOnlyAndQuietSilencesIt) {
     EXPECT_EQ(lines, 0);
   }
 
-  const RunResult q = Verify("--horizon 4000 --json --quiet");
-  EXPECT_EQ(q.exit_code, 1) << q.err;
+  const RunResult q = Verify(schedule + " --horizon 4000 --json --quiet");
+  EXPECT_EQ(q.exit_code, 3) << q.err;
   EXPECT_EQ(q.err, "");
   EXPECT_EQ(q.out, r.out);
+}
+
+// A horizon of many common periods is checked over one: the margins repeat
+// with it, and at t = 4000 s the time's own round-off would leave pieces of
+// Assumption 3 and Theorem 1 undecided that one period decides.
+TEST_F(VerifyCli, AHorizonOfManyPeriodsGivesOnePeriodsVerdicts) {
+  const std::string schedule = Write("good.yaml", kGoodSchedule);
+  const RunResult one = Verify(schedule + " --json --quiet");
+  const RunResult many = Verify(schedule + " --horizon 4000 --json --quiet");
+  ASSERT_EQ(one.exit_code, 0) << one.out << one.err;
+  EXPECT_EQ(many.exit_code, 0) << many.out << many.err;
+  const nlohmann::json a = nlohmann::json::parse(one.out), b = nlohmann::json::parse(many.out);
+  for (const char* id : {"A3.lower", "A3.upper", "T1"}) {
+    const nlohmann::json* ca = FindCondition(a, id);
+    const nlohmann::json* cb = FindCondition(b, id);
+    ASSERT_TRUE(ca && cb) << id;
+    EXPECT_EQ((*cb)["verdict"], (*ca)["verdict"]) << id;
+    EXPECT_EQ((*cb)["horizon_s"], 1.0) << id;
+  }
 }
 
 }  // namespace

@@ -331,13 +331,18 @@ void RequireProfile(const TrajectoryProfile& profile) {
 
 double Assumption3Horizon(double schedule_period_s, double gait_period_s,
                           const CertifierOptions& o) {
-  if (o.horizon_s > 0.0) return o.horizon_s;
   const double common = CommonPeriod(schedule_period_s, gait_period_s);
+  if (o.horizon_s > 0.0) return PeriodicSpan(o.horizon_s, common);
   return common > 0.0 ? common : std::max(schedule_period_s, gait_period_s);
 }
 
 double Theorem1Horizon(double gait_period_s, const CertifierOptions& o) {
-  return o.horizon_s > 0.0 ? o.horizon_s : gait_period_s;
+  return o.horizon_s > 0.0 ? PeriodicSpan(o.horizon_s, gait_period_s) : gait_period_s;
+}
+
+double PeriodicSpan(double horizon_s, double period_s) {
+  return period_s > 0.0 && horizon_s >= period_s * (1.0 - kPeriodCoverRelTol) ? period_s
+                                                                             : horizon_s;
 }
 
 double SampledCheckSamples(double horizon_s, double step_s) {

@@ -298,15 +298,22 @@ ConditionResult CertifyCondition(const ImpedanceSchedule& s, ConditionId id,
 std::vector<ConditionResult> CertifySchedule(const ImpedanceSchedule& s, ConditionSet set,
                                              const CertifierOptions& options);
 
-/// The span [0, horizon] (s) Assumption 3 is sampled over: options.horizon_s
-/// when > 0, else the common period of schedule and gait (CommonPeriod),
-/// else the longer of the two periods.
+/// The span [0, horizon] (s) Assumption 3 is checked over: the common
+/// period of schedule and gait (CommonPeriod), else the longer of the two
+/// periods; options.horizon_s instead when > 0, cut to that common period
+/// when it covers one (PeriodicSpan).
 double Assumption3Horizon(double schedule_period_s, double gait_period_s,
                           const CertifierOptions& options);
 
-/// The span [0, horizon] (s) Theorem 1 is sampled over: options.horizon_s
-/// when > 0, else one gait period.
+/// The span [0, horizon] (s) Theorem 1 is checked over: one gait period, or
+/// options.horizon_s when > 0, cut to one gait period when it covers one.
 double Theorem1Horizon(double gait_period_s, const CertifierOptions& options);
+
+/// A horizon of horizon_s seconds of a check whose margin repeats with
+/// period_s (> 0; 0 = none known): period_s when the horizon covers it, the
+/// rest of the horizon repeating what one period shows (and costing time
+/// and, at large t, the time's round-off); else horizon_s.
+double PeriodicSpan(double horizon_s, double period_s);
 
 /// Samples of a sampled check over [0, horizon_s] at step_s (s): the times
 /// j step_s <= horizon_s, j = 0, 1, ... As a double: a long horizon at a

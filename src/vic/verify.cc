@@ -21,7 +21,12 @@ void RequireValid(const ImpedanceSchedule& s, const VerifyOptions& options) {
 // "the common period of the schedule (4 s) and the gait (1 s)" or "--horizon".
 std::string HorizonSource(const ImpedanceSchedule& s, double gait_period_s,
                           const CertifierOptions& o, bool theorem1) {
-  if (o.horizon_s > 0.0) return "the horizon asked for";
+  if (o.horizon_s > 0.0) {
+    const double period = theorem1 ? gait_period_s : CommonPeriod(s.period_s(), gait_period_s);
+    return PeriodicSpan(o.horizon_s, period) < o.horizon_s
+               ? "one period of the margin, which repeats over the horizon asked for"
+               : "the horizon asked for";
+  }
   if (theorem1) return "one gait period";
   return CommonPeriod(s.period_s(), gait_period_s) > 0.0
              ? "the common period of the schedule (" + FormatNumber(s.period_s()) +
