@@ -45,11 +45,10 @@
 #     designs, and the signal handler, the removal of the staging folders
 #     and the stopping of gnuplot run at every moment.
 # All of them run in the release build's suite (scripts/test.sh).
-# Measured on the 2-core machine while another session built and ran
-# designs (load average about 4): after a clean build of fuzz.sh's targets
-# (6.9 min), this script's build took 12.2 min and this run's 418 tests
-# 9.9 min (ctest -j2; no sanitizer report), about 22 min in all. The SIGKILL
-# test alone took 12 min at one moment.
+# Measured in a whole .ci/run from a fresh clone on the 2-core machine
+# while this session built beside it (2026-12-24): this script's 623 tests
+# took 13.7 min (ctest -j2; no sanitizer report), the whole .ci/run 65.7
+# min of wall time, 74 min of CPU (user + sys) in its own processes.
 # Usage: scripts/sanitize.sh [--all] [extra ctest arguments, e.g. -R OutputSet]
 #   --all: every test, the kill tests at every moment (never timed whole:
 #   the left-out tests add far more than this run costs).
