@@ -158,7 +158,12 @@ ImpedanceSchedule ReadScheduleFields(const YamlNode& node) {
   } else {
     node.Fail("missing the base frequency: give period_s (s) or omega_rad_per_s (rad/s)");
   }
-  s.alpha = node.Required("alpha").Number("1/s");
+  const YamlNode alpha = node.Required("alpha");
+  s.alpha = alpha.Number("1/s");
+  if (std::abs(s.alpha) > limits::kMaxAlpha_per_s) {
+    alpha.Fail("alpha = " + FormatYamlNumber(s.alpha) + " 1/s, beyond the limit of " +
+               FormatYamlNumber(limits::kMaxAlpha_per_s) + " in magnitude (src/vic/limits.h)");
+  }
   s.H = ReadSeries(node.Required("H"), kMatrixUnits[0]);
   s.D = ReadSeries(node.Required("D"), kMatrixUnits[1]);
   s.K = ReadSeries(node.Required("K"), kMatrixUnits[2]);

@@ -154,6 +154,12 @@ TEST(ScheduleIo, YamlErrorsNameFileFieldAndExpectation) {
   ExpectInputError(parse("period_s: 2\nalpha: 2\nH: {constant: [1,1,1], sine: []}\n"
                          "D: {constant: [1,1,1]}\nK: {constant: [1,1,1]}\n"),
                    "x.yaml", "H.sine", "unknown field");
+  // A number beyond its limit is named at its own line, not the file's top.
+  ExpectInputError(
+      parse("period_s: 2\nalpha: 1e9\nH: {constant: [1,1,1]}\n"
+            "D: {constant: [1,1,1]}\nK: {constant: [1,1,1]}\n"),
+      "x.yaml", "alpha",
+      "beyond the limit of 1000000 in magnitude (src/vic/limits.h) (line 2, column 8)");
   ExpectInputError([] { LoadScheduleYaml("/nonexistent/s.yaml"); }, "/nonexistent/s.yaml", "",
                    "no such file");
 }

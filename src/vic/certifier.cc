@@ -342,7 +342,7 @@ double Theorem1Horizon(double gait_period_s, const CertifierOptions& o) {
 
 double PeriodicSpan(double horizon_s, double period_s) {
   return period_s > 0.0 && horizon_s >= period_s * (1.0 - kPeriodCoverRelTol) ? period_s
-                                                                             : horizon_s;
+                                                                              : horizon_s;
 }
 
 double SampledCheckSamples(double horizon_s, double step_s) {
