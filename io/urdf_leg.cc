@@ -18,8 +18,6 @@
 namespace vic::io {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
 // The pose of a child frame in its parent's: x_parent = R x_child + p.
 struct Pose {
   Matrix3d R = Matrix3d::Identity();

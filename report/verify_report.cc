@@ -12,8 +12,6 @@ namespace {
 
 // Violated intervals listed in the terminal report before "... and N more".
 constexpr std::size_t kMaxListedIntervals = 6;
-// Points per panel of the margin plot (the PNG is 1000 px wide).
-constexpr int kPlotPoints = 1000;
 
 // Margins and times: signed with 4 decimals in the exponent form; times to 0.1 ms.
 std::string Signed(double v) { return FormatNumber(v, "%+.4e"); }
