@@ -29,22 +29,21 @@ struct HasJetLanes<T, std::void_t<decltype(std::declval<T>().a), decltype(std::d
 /// sin and cos, found by argument-dependent lookup.
 template <typename T>
 void SinCosOf(const Vec3<T>& theta, T s[3], T c[3]) {
-  if constexpr (std::is_same_v<T, double> || HasJetLanes<T>::value) {
+  if constexpr (std::is_same_v<T, double>) {
+    // Straight into s and c, with no copy: small enough for GCC to inline.
+    const double a[3] = {theta[0], theta[1], theta[2]};
+    SinCos3(a, s, c);
+  } else if constexpr (HasJetLanes<T>::value) {
     const double a[3] = {ScalarValue(theta[0]), ScalarValue(theta[1]), ScalarValue(theta[2])};
     double sv[3], cv[3];
     SinCos3(a, sv, cv);
     for (int i = 0; i < 3; ++i) {
-      if constexpr (std::is_same_v<T, double>) {
-        s[i] = sv[i];
-        c[i] = cv[i];
-      } else {
-        s[i] = theta[i];
-        s[i].a = sv[i];
-        s[i].v = cv[i] * theta[i].v;
-        c[i] = theta[i];
-        c[i].a = cv[i];
-        c[i].v = -sv[i] * theta[i].v;
-      }
+      s[i] = theta[i];
+      s[i].a = sv[i];
+      s[i].v = cv[i] * theta[i].v;
+      c[i] = theta[i];
+      c[i].a = cv[i];
+      c[i].v = -sv[i] * theta[i].v;
     }
   } else {
     using std::cos;
@@ -277,16 +276,17 @@ Vec3<T> GravityTorque(const LegModel& leg, const Vec3<T>& theta) {
   return internal::GravityFromFrames(leg, f);
 }
 
+namespace internal {
+
+/// EvaluateDynamics() on the paper's chain. A body of its own, apart from
+/// the general chain's dispatch: with both in one body GCC no longer
+/// inlined SinCosOf() and the paper step was 8 % slower than before the
+/// general chain existed (bench/sim_bench.cpp, builds run alternately).
 template <typename T>
-void EvaluateDynamics(const LegModel& leg, const Vec3<T>& theta, const Vec3<T>& thetad,
-                      DynamicsTerms<T>* out) {
+void EvaluatePaperDynamics(const LegModel& leg, const Vec3<T>& theta, const Vec3<T>& thetad,
+                           DynamicsTerms<T>* out) {
   T sn[3], cs[3];
-  internal::SinCosOf(theta, sn, cs);
-  if (!leg.chain.paper) {
-    internal::EvaluateGeneralDynamics(leg, internal::ComputeGeneralChainConstants(leg), sn, cs,
-                                      thetad, out);
-    return;
-  }
+  SinCosOf(theta, sn, cs);
   // The hot path, written out by hand (the generic functions above are its
   // reference in the tests). Everything is computed in frame P, the hip
   // link's frame (H turned by theta1 about x): there the joint axes are
@@ -422,14 +422,23 @@ void EvaluateDynamics(const LegModel& leg, const Vec3<T>& theta, const Vec3<T>& 
   out->foot_velocity_H = out->J * thetad;
 }
 
+}  // namespace internal
+
+template <typename T>
+void EvaluateDynamics(const LegModel& leg, const Vec3<T>& theta, const Vec3<T>& thetad,
+                      DynamicsTerms<T>* out) {
+  if (leg.chain.paper) return internal::EvaluatePaperDynamics(leg, theta, thetad, out);
+  T sn[3], cs[3];
+  internal::SinCosOf(theta, sn, cs);
+  internal::EvaluateGeneralDynamics(leg, internal::ComputeGeneralChainConstants(leg), sn, cs,
+                                    thetad, out);
+}
+
 template <typename T>
 void EvaluateDynamics(const PreparedLeg& prepared, const Vec3<T>& theta, const Vec3<T>& thetad,
                       DynamicsTerms<T>* out) {
   const LegModel& leg = prepared.leg();
-  if (leg.chain.paper) {
-    EvaluateDynamics(leg, theta, thetad, out);
-    return;
-  }
+  if (leg.chain.paper) return internal::EvaluatePaperDynamics(leg, theta, thetad, out);
   T sn[3], cs[3];
   internal::SinCosOf(theta, sn, cs);
   internal::EvaluateGeneralDynamics(leg, prepared.constants(), sn, cs, thetad, out);
