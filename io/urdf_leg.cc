@@ -238,7 +238,7 @@ class Reader {
 
   void ReadLimits(const urdf::Joint& j, int i, LegModel* leg) {
     report_->effort_Nm[i] = std::numeric_limits<double>::quiet_NaN();
-    if (j.type == urdf::Joint::CONTINUOUS || !j.limits) return;
+    if (!j.limits) return;
     const urdf::JointLimits& lim = *j.limits;
     report_->effort_Nm[i] = lim.effort;
     if (!(lim.effort > 0.0) || lim.effort >= kPlaceholderEffort_Nm) {
@@ -248,6 +248,9 @@ class Reader {
     } else {
       leg->torque_limit_Nm[i] = lim.effort;
     }
+    // A continuous joint's <limit> carries effort and velocity only: URDF
+    // ignores its lower and upper.
+    if (j.type == urdf::Joint::CONTINUOUS) return;
     const bool placeholder = !(lim.lower < lim.upper) ||
                              std::abs(lim.lower) >= kPlaceholderPosition_rad ||
                              std::abs(lim.upper) >= kPlaceholderPosition_rad;

@@ -264,6 +264,28 @@ TEST(UrdfLeg, PlaceholderLimitsAreReportedNotUsed) {
   }
 }
 
+// A continuous joint's <limit> carries effort and velocity (URDF ignores
+// lower and upper there): the effort is its torque limit, and the joint
+// keeps no position range.
+TEST(UrdfLeg, AContinuousJointsEffortIsItsTorqueLimit) {
+  const std::string t =
+      Edit(Go1Text(), "<joint name=\"FR_calf_joint\"", "type=\"revolute\"", "type=\"continuous\"");
+  UrdfLegReport report;
+  const LegModel leg = ReadUrdfLeg(t, "continuous_knee.urdf", Foot("FR_foot"), &report);
+  EXPECT_EQ(leg.torque_limit_Nm[2], 35.55);
+  EXPECT_EQ(report.effort_Nm[2], 35.55);
+  EXPECT_TRUE(std::isinf(leg.joint[2].lower_rad));
+  EXPECT_TRUE(std::isinf(leg.joint[2].upper_rad));
+  EXPECT_TRUE(report.notes.empty()) << report.notes.front();
+  // Without a <limit>, a continuous joint has no torque limit, and no note.
+  const std::string bare = Edit(t, "<joint name=\"FR_calf_joint\"",
+                                "<limit effort=\"35.55\" lower=\"-2.818\" upper=\"-0.888\" "
+                                "velocity=\"20.06\"/>",
+                                "");
+  const LegModel unlimited = ReadUrdfLeg(bare, "bare_knee.urdf", Foot("FR_foot"), &report);
+  EXPECT_TRUE(std::isinf(unlimited.torque_limit_Nm[2]));
+}
+
 TEST(UrdfLeg, LinkWithoutInertialIsMassless) {
   std::string t = Go1Text();
   const std::size_t link = t.find("<link name=\"FR_foot\">");
