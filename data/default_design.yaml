@@ -11,7 +11,9 @@
 # foot starts off its path, and in stance it meets the paper's 0.3 N force
 # in one scenario and, in the other, terrain whose height and stiffness
 # change from one gait cycle to the next, so that the foot touches down
-# early, late, on soft and on stiff ground. With an exact model, exact force
+# early, on soft and on stiff ground, or not at all where the ground lies
+# below the stance path (the hip is held, so nothing lowers the foot onto
+# it: that cycle is one of free motion). With an exact model, exact force
 # and zero initial error the closed loop would track perfectly whatever the
 # gains, and there would be nothing to design.
 #
@@ -141,7 +143,7 @@ scenarios:
     environment:
       kind: ground
       ground:
-        - {stiffness_N_per_m: 2000,  height_m: -0.492}   # soft, 10 mm below: late touch-down
+        - {stiffness_N_per_m: 2000,  height_m: -0.492}   # soft, 10 mm below: never touched
         - {stiffness_N_per_m: 50000, height_m: -0.467}   # stiff, 15 mm above: early touch-down
         - {stiffness_N_per_m: 10000, height_m: -0.462}   # 20 mm above
         - {stiffness_N_per_m: 25000, height_m: -0.477}   # 5 mm above
