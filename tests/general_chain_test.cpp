@@ -19,6 +19,12 @@ namespace {
 
 using namespace vic::testing;  // NOLINT(build/namespaces): the shared leg fixtures
 
+// The vertical momentum rate as a 1 x 1 matrix, for Part() and Near().
+template <typename T>
+Eigen::Matrix<T, 1, 1> Vertical(const DynamicsTerms<T>& d) {
+  return Eigen::Matrix<T, 1, 1>(d.vertical_momentum_rate);
+}
+
 template <typename T>
 class GeneralChainOnScalar : public ::testing::Test {};
 TYPED_TEST_SUITE(GeneralChainOnScalar, DynamicsScalars, DynamicsScalarNames);
@@ -63,6 +69,9 @@ TYPED_TEST(GeneralChainOnScalar, EqualsPaperFastPathOnThePapersGeometry) {
       EXPECT_TRUE(Near(Part(a.J, part), Part(b.J, part), L * lane, kRoundOffRelTol)) << where;
       EXPECT_TRUE(Near(Part(a.Jdot_thetadot, part), Part(b.Jdot_thetadot, part),
                        L * (1.0 + w2) * lane, kRoundOffRelTol))
+          << where;
+      EXPECT_TRUE(Near(Part(Vertical(a), part), Part(Vertical(b), part), m / L * (1.0 + w2) * lane,
+                       kRoundOffRelTol))
           << where;
       EXPECT_TRUE(Near(Part(FootJacobianDot(paper, q, qd), part),
                        Part(FootJacobianDot(general, q, qd), part), L * (1.0 + w2) * lane,
@@ -147,6 +156,8 @@ TYPED_TEST(GeneralChainOnScalar, AlignedTurnsGiveTheMatrixPathsNumbers) {
         EXPECT_TRUE(Near(Part(a.J, part), Part(b.J, part), L * lane, kRoundOffRelTol));
         EXPECT_TRUE(Near(Part(a.Jdot_thetadot, part), Part(b.Jdot_thetadot, part),
                          L * (1.0 + w2) * lane, kRoundOffRelTol));
+        EXPECT_TRUE(Near(Part(Vertical(a), part), Part(Vertical(b), part),
+                         m / L * (1.0 + w2) * lane, kRoundOffRelTol));
       }
     }
   }

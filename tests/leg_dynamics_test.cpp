@@ -287,6 +287,32 @@ TEST(LegDynamics, JdotThetadEqualsNewtonEulerFootAcceleration) {
   }
 }
 
+// The leg's vertical momentum is P_z = sum_i m_i zdot_ci = b^T thetad with
+// b = G / g (G is g sum_i m_i dz_ci/dtheta), so along any motion
+// dP_z/dt = b^T thetadd + p_z: p_z (vertical_momentum_rate, what the hip's
+// slider needs) from the five-point difference of P_z along theta(t).
+TEST(LegDynamics, VerticalMomentumRateIsTheRateOfBTransposeThetad) {
+  for (const NamedLeg& l : TestLegs()) {
+    StateSampler sampler(21);
+    const double m = l.leg.link[0].mass_kg + l.leg.link[1].mass_kg + l.leg.link[2].mass_kg;
+    const double L = l.leg.chain.segment_length_m[0] + l.leg.chain.segment_length_m[1] +
+                     l.leg.chain.segment_length_m[2];
+    for (int n = 0; n < kSamples; ++n) {
+      const State s = sampler.Next();
+      DynamicsTerms<double> d;
+      EvaluateDynamics(l.leg, s.theta, s.thetad, &d);
+      const Vector3d b = d.gravity / kGravity_m_per_s2;
+      const double rate = CentralDifference([&](double t) {
+        return GravityTorque(l.leg, Vector3d(ThetaAt(s, t))).dot(ThetadAt(s, t)) /
+               kGravity_m_per_s2;
+      });
+      const double scale = m * L * (s.thetad.squaredNorm() + s.thetadd.norm());
+      EXPECT_NEAR(d.vertical_momentum_rate, rate - b.dot(s.thetadd), kFdRelTol * scale)
+          << Describe(l, s);
+    }
+  }
+}
+
 TEST(LegDynamics, LagrangeEquationsEqualInverseDynamics) {
   // d/dt (dT/dthetad) - dT/dtheta + dP/dtheta = tau. Partials of T and P by
   // automatic differentiation of KineticEnergy/PotentialEnergy (exact), the

@@ -253,6 +253,7 @@ inline GeneralChainConstants ComputeGeneralChainConstants(const LegModel& leg) {
   const double m0 = leg.link[0].mass_kg;
   const V3<double> m0_v00 = Scale(m0, v00);
   const V3<double> u0_u0_p1 = Cross(u0, Cross(u0, AsV3(leg.joint[1].origin_xyz_m)));
+  const V3<double> m0_u0_u0_c0 = Scale(m0, Cross(u0, Cross(u0, AsV3(leg.link[0].com_m))));
   GeneralChainConstants k;
   k.m00_link0 = Dot(u0, Apply(AsM3(leg.link[0].inertia_kgm2), u0)) + m0 * Dot(v00, v00);
   k.m11_link1 =
@@ -261,6 +262,7 @@ inline GeneralChainConstants ComputeGeneralChainConstants(const LegModel& leg) {
       Dot(AsV3(leg.joint[2].axis), Apply(AsM3(leg.link[2].inertia_kgm2), AsV3(leg.joint[2].axis)));
   k.m0_v00 = Vector3d(m0_v00.x, m0_v00.y, m0_v00.z);
   k.u0_u0_p1 = Vector3d(u0_u0_p1.x, u0_u0_p1.y, u0_u0_p1.z);
+  k.m0_u0_u0_c0 = Vector3d(m0_u0_u0_c0.x, m0_u0_u0_c0.y, m0_u0_u0_c0.z);
   return k;
 }
 
@@ -375,6 +377,8 @@ void GeneralDynamicsWithTurns(const LegModel& leg, const GeneralChainConstants& 
   out->J << J0.x, J1.x, J2.x, J0.y, J1.y, J2.y, J0.z, J1.z, J2.z;
   out->Jdot_thetadot = ToEigen(Apply(R0, a_foot));
   out->foot_velocity_H = ToEigen(foot_velocity);
+  // sum m_i a_ci with thetadd = 0 (link 0 only turns about u0), then up.
+  out->vertical_momentum_rate = Dot(z, Scale(q0 * q0, AsV3(k.m0_u0_u0_c0)) + F1 + F2);
 }
 
 /// Which turns EvaluateGeneralDynamics builds: the cheapest the chain

@@ -30,6 +30,11 @@ struct DynamicsTerms {
   Vec3<T> foot_velocity_H;  ///< qd_e = J thetad, m/s
   Mat3<T> J;                ///< d q_e / d theta, m/rad
   Vec3<T> Jdot_thetadot;    ///< Jdot thetad, the foot's velocity-product acceleration, m/s^2
+  /// p_z = sum_i m_i a_ci,z at thetadd = 0: the rate of the leg's vertical
+  /// momentum that the joint rates alone make, N (the hip on a slider,
+  /// docs/theory.md section 4). With b = G / g it completes d/dt (b^T thetad)
+  /// = b^T thetadd + p_z.
+  T vertical_momentum_rate = T(0.0);
 };
 
 namespace internal {
@@ -40,6 +45,7 @@ namespace internal {
 struct GeneralChainConstants {
   double m00_link0 = 0.0, m11_link1 = 0.0, m22_link2 = 0.0;
   Vector3d m0_v00 = Vector3d::Zero(), u0_u0_p1 = Vector3d::Zero();
+  Vector3d m0_u0_u0_c0 = Vector3d::Zero();  ///< m0 u0 x (u0 x c0), kg m: link 0's centripetal term
 };
 }  // namespace internal
 

@@ -420,6 +420,8 @@ void EvaluatePaperDynamics(const LegModel& leg, const Vec3<T>& theta, const Vec3
   out->J.col(2) = to_H(d3f[2], zero, -d3f[0]);
   out->Jdot_thetadot = to_H(a_foot[0], a_foot[1], a_foot[2]);
   out->foot_velocity_H = out->J * thetad;
+  // sum m_i a_ci with thetadd = 0 is F1 + F2 + F3; z_H = (0, s1, c1) in P.
+  out->vertical_momentum_rate = s1 * (F1[1] + F2[1] + F3[1]) + c1 * (F1[2] + F2[2] + F3[2]);
 }
 
 }  // namespace internal
