@@ -65,8 +65,8 @@ ImpedanceSchedule ReadScheduleField(const YamlNode& node) {
 }
 
 sim::EnvironmentOptions ReadEnvironment(const YamlNode& node) {
-  node.CheckKeys(
-      {"kind", "stance_force_N", "ground", "damping_N_s_per_m", "tangential_damping_N_s_per_m"});
+  node.CheckKeys({"kind", "stance_force_N", "ground", "damping_N_s_per_m",
+                  "tangential_damping_N_s_per_m", "body_mass_kg"});
   sim::EnvironmentOptions env;
   std::string kind = "free";
   if (const auto k = node.Optional("kind")) kind = k->OneOf({"free", "stance-force", "ground"});
@@ -98,6 +98,7 @@ sim::EnvironmentOptions ReadEnvironment(const YamlNode& node) {
   if (const auto d = only_with("tangential_damping_N_s_per_m", "ground")) {
     env.ground_tangential_damping_N_s_per_m = d->NonNegative("N s/m");
   }
+  if (const auto m = only_with("body_mass_kg", "ground")) env.body_mass_kg = m->NonNegative("kg");
   return env;
 }
 

@@ -51,7 +51,8 @@ const std::vector<std::string>& TimeSeriesCsvColumns() {
                                                    "force_hat_y_N",
                                                    "force_hat_z_N",
                                                    "V",
-                                                   "swing"};
+                                                   "swing",
+                                                   "body_z_m"};
   return columns;
 }
 
@@ -68,7 +69,8 @@ void WriteTimeSeriesCsv(std::ostream& out, const std::string& scenario_name,
          " all vectors in the hip frame H (x forward, y left, z up)\n"
       << "# error = foot - desired; force = true contact force on the foot, force_hat = the"
          " controller's estimate; V = Lyapunov function (docs/theory.md section 8), kg m^2/s^2; "
-         "swing = 1 in swing\n";
+         "swing = 1 in swing; body_z_m = the hip's height above its nominal one (the slider of "
+         "environment.body_mass_kg; 0 when the hip is held)\n";
   if (!result.ok) {
     std::string why = result.failure;
     for (char& c : why) {
@@ -94,7 +96,9 @@ void WriteTimeSeriesCsv(std::ostream& out, const std::string& scenario_name,
     Put(out, s.force_N);
     Put(out, s.force_hat_N);
     Put(out, s.lyapunov_V);
-    out << ',' << (s.swing ? 1 : 0) << '\n';
+    out << ',' << (s.swing ? 1 : 0);
+    Put(out, s.body_z_m);
+    out << '\n';
   }
 }
 

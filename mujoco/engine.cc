@@ -144,6 +144,12 @@ void CheckMujocoScenario(const sim::Scenario& s) {
         ": the MuJoCo engine's contact is frictionless (condim 1), like our ground's normal "
         "force; viscous tangential friction has no MuJoCo counterpart here (expected 0)");
   }
+  if (s.environment.slider()) {
+    throw std::invalid_argument(
+        "environment.body_mass_kg = " + FormatNumber(s.environment.body_mass_kg) +
+        ": the MuJoCo engine holds the hip fixed; the hip on a slider carrying the body runs in "
+        "our engine only (expected 0 here)");
+  }
 }
 
 sim::RunFailure RunInMujoco(const sim::Scenario& s, const ImpedanceSchedule& schedule,

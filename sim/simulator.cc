@@ -102,6 +102,12 @@ bool Scenario::IsValid(std::string* error) const {
     if (!(e.ground_tangential_damping_N_s_per_m >= 0.0))
       return fail("environment.ground_tangential_damping_N_s_per_m must be >= 0");
   }
+  if (!(std::isfinite(e.body_mass_kg) && e.body_mass_kg >= 0.0))
+    return fail("environment.body_mass_kg = " + FormatNumber(e.body_mass_kg) +
+                ", expected a mass >= 0 kg");
+  if (e.body_mass_kg > 0.0 && e.kind != EnvironmentKind::kGround)
+    return fail(
+        "environment.body_mass_kg: the slider carries the body on ground only (kind ground)");
   return true;
 }
 
@@ -176,6 +182,7 @@ void RunRecorder::Record(double t, const State<double>& x, const StageOutputs<do
   sample.lyapunov_V = LyapunovFunction(
       s_.schedule, t, e, Vector3d(out.plant.terms.foot_velocity_H - out.desired.velocity_H));
   sample.swing = out.desired.swing;
+  sample.body_z_m = x.zb;
   result_.samples.push_back(sample);
 }
 

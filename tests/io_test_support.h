@@ -105,6 +105,7 @@ inline sim::SimulationResult SyntheticResult(int n, bool ok, double error_m = 1e
     s.force_hat_N = Vector3d(0, 0, 0.29);
     s.lyapunov_V = 1e-6 * i * i;
     s.swing = i < n / 4;
+    s.body_z_m = s.swing ? 0.0 : -1e-3 * (1.0 + 0.1 * i);
     r.samples.push_back(s);
   }
   return r;

@@ -38,8 +38,11 @@ ImpedanceSchedule VaryingSchedule(double period_s) {
 
 // The default design problem's scenario `index` (500 Hz, mass errors,
 // noise, saturation, initial error) with VaryingSchedule().
+// The hip held fixed, as the MuJoCo engine holds it (the default problem's
+// ground scenario puts it on the body's slider, which is ours only).
 sim::Scenario DefaultProblemScenario(int index) {
   sim::Scenario s = io::DefaultDesignProblem().scenarios.at(index).scenario;
+  s.environment.body_mass_kg = 0.0;
   s.schedule = VaryingSchedule(s.gait.period_s);
   s.integration.record_interval_s = 0.0;
   return s;
@@ -159,6 +162,19 @@ TEST(MujocoEngine, TangentialGroundDampingIsRejected) {
   sim::Scenario s = DefaultProblemScenario(1);
   s.environment.ground_tangential_damping_N_s_per_m = 5.0;
   EXPECT_THROW(mujoco::SimulateInMujoco(s), std::invalid_argument);
+}
+
+// The hip on the body's slider is our engine's only: refused, by name.
+TEST(MujocoEngine, TheHipOnASliderIsRejected) {
+  sim::Scenario s = DefaultProblemScenario(1);
+  s.environment.body_mass_kg = 0.787;
+  try {
+    mujoco::SimulateInMujoco(s);
+    ADD_FAILURE() << "a slider scenario ran in MuJoCo";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("environment.body_mass_kg"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -322,6 +322,109 @@ TEST(Simulator, InvalidScenarioNamesTheField) {
   EXPECT_NE(why.find("controller.rate_Hz"), std::string::npos) << why;
 }
 
+// The hip on its slider (environment.body_mass_kg): a paper-leg scenario on
+// ground `height_m` (frame H) carrying `body_kg`.
+Scenario SliderScenario(double height_m, double body_kg) {
+  Scenario s = PaperScenario(false);
+  s.schedule = FirmSchedule();
+  s.environment.kind = EnvironmentKind::kGround;
+  s.environment.ground = {{20000.0, height_m}};
+  s.environment.body_mass_kg = body_kg;
+  s.integration.duration_s = 2.0;
+  return s;
+}
+
+// Off the ground the slider and the leg form a free system under gravity:
+// in stance its vertical momentum P = m zbd + b^T thetad (m = m_s + m_leg,
+// b = G / g) falls at exactly m g, whatever the joint torques do (they are
+// internal). A wrong p_z, b or Schur step breaks this at 1e-3 or worse.
+TEST(Simulator, OffTheGroundTheSlidersMomentumFallsAtMg) {
+  const Scenario s = SliderScenario(-10.0, 2.0);  // the ground far below
+  const double m = 2.0 + 0.1 + 0.3 + 0.4;
+  struct Point {
+    double t, P;
+  };
+  std::vector<Point> stance;
+  auto sink = [&](double t, const State<double>& x, const StageOutputs<double>& o, double) {
+    if (o.desired.swing) return;
+    stance.push_back({t, m * x.zbd + o.plant.terms.gravity.dot(x.thetad) / kGravity_m_per_s2});
+  };
+  const RunFailure f = RunClosedLoop<double>(s, s.schedule, sink);
+  ASSERT_FALSE(f.failed) << f.message;
+  ASSERT_GT(stance.size(), 1000u);
+  const Point& a = stance.front();
+  double worst = 0.0;
+  for (const Point& p : stance) {
+    if (p.t > 1.0) break;  // the first stance: 0.25 to 1 s
+    worst = std::max(worst, std::abs(p.P - (a.P - m * kGravity_m_per_s2 * (p.t - a.t))));
+  }
+  // RK4's truncation at dt = 1e-4 s over 0.75 s of a 15 m/s fall: ~1e-9 N s.
+  EXPECT_LT(worst, 1e-7 * m * kGravity_m_per_s2 * 0.75) << "worst deviation " << worst << " N s";
+}
+
+// On the ground the slider carries the body. Over a stance the contact
+// impulse is the weight's plus the momentum's change, int (f_z - m g) dt =
+// P(end) - P(start) (with P as above: the ground's force enters the slider
+// with the right sign and size); late in stance the hip has sunk (zb < 0);
+// the body stays put from lift-off to mid-swing and is back at its nominal
+// height after it.
+TEST(Simulator, OnTheGroundTheSliderCarriesTheBody) {
+  const Scenario s = SliderScenario(-0.482, 2.0);
+  const double m = 2.0 + 0.8, mg = m * kGravity_m_per_s2;
+  double impulse = 0.0, last_t = 0.0, last_f = 0.0, P_start = 0.0, P_end = 0.0;
+  bool in_stance = false;
+  auto sink = [&](double t, const State<double>& x, const StageOutputs<double>& o, double) {
+    // The second stance, 1.25 s to the last step before lift-off at 2 s
+    // (where the lock takes the body's momentum), by the trapezoidal rule.
+    if (t < 1.25 - 1e-9 || t > 2.0 - 1e-9) return;
+    const double P = m * x.zbd + o.plant.terms.gravity.dot(x.thetad) / kGravity_m_per_s2;
+    const double f = o.force[2] - mg;
+    if (!in_stance) {
+      in_stance = true;
+      P_start = P;
+    } else {
+      impulse += 0.5 * (f + last_f) * (t - last_t);
+    }
+    last_t = t;
+    last_f = f;
+    P_end = P;
+  };
+  const RunFailure failure = RunClosedLoop<double>(s, s.schedule, sink);
+  ASSERT_FALSE(failure.failed) << failure.message;
+  ASSERT_NEAR(last_t, 2.0, 2e-4);
+  // The trapezoid's error over 0.75 s at dt = 1e-4 s: ~1e-7 N s of ~20 N s.
+  EXPECT_NEAR(impulse, P_end - P_start, 1e-5 * mg * 0.75);
+  const SimulationResult r = Simulate(s);
+  ASSERT_TRUE(r.ok) << r.failure;
+  double zb_at_liftoff = 1.0;
+  for (const Sample& x : r.samples) {
+    const double in_cycle = std::fmod(x.t_s, 1.0);
+    // The body's share sinks the hip by about m g / K_z = 46 mm.
+    if (x.t_s > 1.0 && in_cycle > 0.9) {
+      EXPECT_LT(x.body_z_m, -0.02) << "t = " << x.t_s;
+    }
+    if (x.t_s > 0.5 && in_cycle < 1e-9) zb_at_liftoff = x.body_z_m;
+    if (x.t_s > 0.5 && in_cycle > 1e-6 && in_cycle < 0.125 - 1e-6) {
+      EXPECT_EQ(x.body_z_m, zb_at_liftoff) << "locked from lift-off, t = " << x.t_s;
+    }
+    if (in_cycle > 0.125 + 1e-6 && in_cycle < 0.25 - 1e-6) {
+      EXPECT_EQ(x.body_z_m, 0.0) << "nominal from mid-swing, t = " << x.t_s;
+    }
+  }
+  EXPECT_LT(zb_at_liftoff, -0.02);
+}
+
+TEST(Simulator, ABodyNeedsGroundAndAMassOfZeroOrMore) {
+  Scenario s = SliderScenario(-0.482, -1.0);
+  std::string why;
+  EXPECT_FALSE(s.IsValid(&why));
+  EXPECT_NE(why.find("environment.body_mass_kg"), std::string::npos) << why;
+  s = PaperScenario(true);
+  s.environment.body_mass_kg = 2.0;
+  EXPECT_FALSE(s.IsValid(&why));
+  EXPECT_NE(why.find("kind ground"), std::string::npos) << why;
+}
+
 TEST(Simulator, SeededNoiseIsReproducible) {
   Scenario s = PaperScenario(true);
   s.schedule = FirmSchedule();

@@ -46,9 +46,10 @@ TEST(TimeSeriesCsv, CommentsThenHeaderThenOneRowPerSample) {
   EXPECT_NE(out.str().find("in m"), std::string::npos) << "units are stated";
   const std::vector<std::string> header = SplitCsv(line);
   EXPECT_EQ(header, TimeSeriesCsvColumns());
-  ASSERT_EQ(header.size(), 27u);
+  ASSERT_EQ(header.size(), 28u);
   EXPECT_EQ(header.front(), "t_s");
-  EXPECT_EQ(header.back(), "swing");
+  EXPECT_EQ(header[26], "swing");
+  EXPECT_EQ(header.back(), "body_z_m");
   int rows = 0;
   while (std::getline(in, line)) {
     const std::vector<std::string> cells = SplitCsv(line);
@@ -74,6 +75,11 @@ TEST(TimeSeriesCsv, CommentsThenHeaderThenOneRowPerSample) {
     }
     expect_cell(25, s.lyapunov_V);
     EXPECT_EQ(cells[26], s.swing ? "1" : "0");
+    if (s.swing) {
+      EXPECT_EQ(cells[27], "0");
+    } else {
+      expect_cell(27, s.body_z_m);
+    }
     ++rows;
   }
   EXPECT_EQ(rows, 25);

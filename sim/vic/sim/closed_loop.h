@@ -6,7 +6,9 @@
 // shared loop. Header-only on purpose: the step must inline into the loop.
 //
 // State: joint angles theta (rad), rates thetad (rad/s) and, with continuous
-// control and the observer, the observer state z (N).
+// control and the observer, the observer state z (N); with the hip on a
+// slider (environment.body_mass_kg), the hip's height zb above its nominal
+// one (m, frame H's z) and its rate zbd (m/s).
 //
 // A fixed-rate controller (zero-order hold) changes its outputs only at a
 // tick: ClosedLoop::ControlUpdate() draws the noise, evaluates the model at
@@ -36,6 +38,7 @@ namespace vic::sim {
 template <typename T>
 struct State {
   Vec3<T> theta, thetad, z;
+  T zb = T(0.0), zbd = T(0.0);
 };
 
 /// Everything known at one stage evaluation: the plant's terms, the
@@ -111,6 +114,9 @@ class ClosedLoop {
         observer_(s.controller.observer_gain_X),
         continuous_(s.controller.continuous()),
         noise_(s.controller.angle_noise_rad > 0.0 || s.controller.rate_noise_rad_per_s > 0.0),
+        slider_(s.environment.slider()),
+        slider_mass_kg_(s.environment.body_mass_kg + s.plant.link[0].mass_kg +
+                        s.plant.link[1].mass_kg + s.plant.link[2].mass_kg),
         rng_(s.controller.noise_seed) {
     held_tau_.setZero();
     held_force_hat_.setZero();
@@ -119,6 +125,8 @@ class ClosedLoop {
   }
 
   bool continuous() const { return continuous_; }
+  /// True when the hip rides on the slider (environment.body_mass_kg > 0).
+  bool slider() const { return slider_; }
   const CycloidGait& gait() const { return gait_; }
 
   /// The torque a fixed-rate controller holds (N m), which the observer's
@@ -142,14 +150,18 @@ class ClosedLoop {
 
   /// Contact force on the foot (N, frame H) at time t for the plant's foot;
   /// `t_phase` selects the gait phase and ground cycle (the step's midpoint).
+  /// `zb`, `zbd`: the hip's height above its nominal one and its rate
+  /// (the slider; 0 when the hip is held).
   template <typename U>
-  Vec3<U> ContactForce(double t_phase, const DynamicsTerms<U>& plant) const {
-    return ContactForce(t_phase, gait_.InSwing(t_phase), plant);
+  Vec3<U> ContactForce(double t_phase, const DynamicsTerms<U>& plant, const U& zb = U(0.0),
+                       const U& zbd = U(0.0)) const {
+    return ContactForce(t_phase, gait_.InSwing(t_phase), plant, zb, zbd);
   }
 
   /// The same with the gait phase of t_phase already known.
   template <typename U>
-  Vec3<U> ContactForce(double t_phase, bool swing, const DynamicsTerms<U>& plant) const {
+  Vec3<U> ContactForce(double t_phase, bool swing, const DynamicsTerms<U>& plant,
+                       const U& zb = U(0.0), const U& zbd = U(0.0)) const {
     const EnvironmentOptions& env = s_.environment;
     Vec3<U> f = Vec3<U>::Zero();
     switch (env.kind) {
@@ -160,11 +172,11 @@ class ClosedLoop {
         break;
       case EnvironmentKind::kGround: {
         const GroundCycle& g = GroundAt(t_phase);
-        const U pen = g.height_m - plant.foot_H[2];
+        const U pen = g.height_m - (plant.foot_H[2] + zb);
         if (ScalarValue(pen) > 0.0) {
           // docs/theory.md section 4: k_g pen + c_g pen_rate along +z, clamped at >= 0.
-          U normal =
-              g.stiffness_N_per_m * pen - env.ground_damping_N_s_per_m * plant.foot_velocity_H[2];
+          U normal = g.stiffness_N_per_m * pen -
+                     env.ground_damping_N_s_per_m * (plant.foot_velocity_H[2] + zbd);
           if (ScalarValue(normal) < 0.0) normal = U(0.0);
           f[2] = normal;
           const double c_t = env.ground_tangential_damping_N_s_per_m;
@@ -177,9 +189,10 @@ class ClosedLoop {
     return f;
   }
 
-  /// Penetration z_g - z of the foot into the ground (m); <= 0 off the ground.
-  double Penetration(double t_phase, const Vec3<T>& foot) const {
-    return GroundAt(t_phase).height_m - ScalarValue(foot[2]);
+  /// Penetration z_g - (z + zb) of the foot into the ground (m); <= 0 off
+  /// the ground. `zb`: the hip's height above its nominal one, m.
+  double Penetration(double t_phase, const Vec3<T>& foot, double zb = 0.0) const {
+    return GroundAt(t_phase).height_m - (ScalarValue(foot[2]) + zb);
   }
 
   /// The ground under the foot at time t: entry k holds from the middle of
@@ -227,7 +240,7 @@ class ClosedLoop {
     EvaluateDynamics(plant_leg_, x.theta, x.thetad, &plant.terms);
     plant.FactorM();
     out->desired = in.desired;
-    out->force = ContactForce(in.t_phase, in.swing, plant.terms);
+    out->force = ContactForce(in.t_phase, in.swing, plant.terms, x.zb, x.zbd);
     if (continuous_) {
       FactoredModel<T>* model = &plant;
       FactoredModel<T> own;
@@ -270,8 +283,25 @@ class ClosedLoop {
     const DynamicsTerms<T>& p = plant.terms;
     out->thetadd = plant.M_inv * (out->tau + p.J.transpose() * out->force - p.coriolis - p.gravity);
     xdot->theta = x.thetad;
-    xdot->thetad = out->thetadd;
     xdot->z = out->zdot;
+    if (slider_ && !in.swing) {
+      // The hip on its slider (docs/theory.md section 4): with b = G / g,
+      //   M thetadd + b zbdd = tau + J^T f - C thetad - G,
+      //   b^T thetadd + m zbdd = f_z - m g - p_z,   m = m_leg + m_s,
+      // solved through M^-1 (the Schur complement m - b^T M^-1 b > 0).
+      const Vec3<T> b = p.gravity / kGravity_m_per_s2;
+      const Vec3<T> w = plant.M_inv * b;
+      const T zbdd = (out->force[2] - slider_mass_kg_ * kGravity_m_per_s2 -
+                      p.vertical_momentum_rate - b.dot(out->thetadd)) /
+                     (slider_mass_kg_ - b.dot(w));
+      out->thetadd -= w * zbdd;
+      xdot->zb = x.zbd;
+      xdot->zbd = zbdd;
+    } else {
+      xdot->zb = T(0.0);
+      xdot->zbd = T(0.0);
+    }
+    xdot->thetad = out->thetadd;
   }
 
   /// One classical RK4 step of length h from (t, x); k1 is the stage already
@@ -283,10 +313,14 @@ class ClosedLoop {
     const double t_phase = t + 0.5 * h;
     State<T> k2, k3, k4, tmp;
     StageOutputs<T> scratch;
-    auto axpy = [](const State<T>& a, double c, const State<T>& d, State<T>* r) {
+    auto axpy = [&](const State<T>& a, double c, const State<T>& d, State<T>* r) {
       r->theta = a.theta + c * d.theta;
       r->thetad = a.thetad + c * d.thetad;
       r->z = a.z + c * d.z;
+      if (slider_) {
+        r->zb = a.zb + c * d.zb;
+        r->zbd = a.zbd + c * d.zbd;
+      }
     };
     const StageInputs<T> mid = InputsAt(t + 0.5 * h, t_phase);
     axpy(x, 0.5 * h, k1, &tmp);
@@ -302,6 +336,13 @@ class ClosedLoop {
     x_next->theta = x.theta + w * (k1.theta + 2.0 * (k2.theta + k3.theta) + k4.theta);
     x_next->thetad = x.thetad + w * (k1.thetad + 2.0 * (k2.thetad + k3.thetad) + k4.thetad);
     x_next->z = x.z + w * (k1.z + 2.0 * (k2.z + k3.z) + k4.z);
+    if (slider_) {
+      x_next->zb = x.zb + w * (k1.zb + 2.0 * (k2.zb + k3.zb) + k4.zb);
+      x_next->zbd = x.zbd + w * (k1.zbd + 2.0 * (k2.zbd + k3.zbd) + k4.zbd);
+    } else {
+      x_next->zb = x.zb;
+      x_next->zbd = x.zbd;
+    }
   }
 
   /// Fixed-rate controller update at a control tick t (zero-order hold):
@@ -336,11 +377,12 @@ class ClosedLoop {
   /// tick t from the plant at (theta, thetad); zero (and no dynamics
   /// evaluated) for the other feedback modes, which do not read it.
   template <typename U>
-  Vec3<U> FeedbackForce(double t, const Vec3<U>& theta, const Vec3<U>& thetad) const {
+  Vec3<U> FeedbackForce(double t, const Vec3<U>& theta, const Vec3<U>& thetad, const U& zb = U(0.0),
+                        const U& zbd = U(0.0)) const {
     if (s_.controller.force_feedback != ForceFeedback::kExact) return Vec3<U>::Zero();
     DynamicsTerms<U> plant;
     EvaluateDynamics(plant_leg_, theta, thetad, &plant);
-    return ContactForce(t + 0.5 * s_.integration.dt_s, plant);
+    return ContactForce(t + 0.5 * s_.integration.dt_s, plant, zb, zbd);
   }
 
   /// The control update itself, pure: from the measured `model`
@@ -409,6 +451,8 @@ class ClosedLoop {
   DisturbanceObserver<T> observer_;
   bool continuous_;
   bool noise_;
+  bool slider_;
+  double slider_mass_kg_;  ///< what the slider moves: m_s + the leg's mass, kg
   std::mt19937_64 rng_;
   Vec3<T> held_tau_, held_force_hat_;
   Vector3d noise_theta_, noise_thetad_;
@@ -486,6 +530,9 @@ RunFailure RunClosedLoop(const Scenario& s, const ImpedanceScheduleT<T>& schedul
   }
   double t = 0.0;
   double next_switch = gait.NextPhaseSwitch(0.0);
+  // The slider's resets: mid-swing of every cycle (swing opens each cycle).
+  const bool slider = loop.slider();
+  double next_reset = 0.5 * s.gait.swing_s;
   State<T> k1, x_next;
   StageOutputs<T> out;
   // The last stage's inputs of a step are the next step's first, unless a
@@ -501,7 +548,8 @@ RunFailure RunClosedLoop(const Scenario& s, const ImpedanceScheduleT<T>& schedul
       // at 0.25 s = tick 125 at 500 Hz) to the other phase's law.
       t = next_tick;
       if (!tick_hook(tick, t, &x, &loop)) {
-        loop.ControlUpdate(t, Tc, x, loop.FeedbackForce(t, x.theta, x.thetad), &x.z, tick == 0);
+        loop.ControlUpdate(t, Tc, x, loop.FeedbackForce(t, x.theta, x.thetad, x.zb, x.zbd), &x.z,
+                           tick == 0);
       }
       ++tick;
       next_tick = static_cast<double>(tick) * Tc;
@@ -514,6 +562,10 @@ RunFailure RunClosedLoop(const Scenario& s, const ImpedanceScheduleT<T>& schedul
     double t_next = t + dt;
     if (t_end < t_next) t_next = t_end;
     if (next_switch < t_next) t_next = next_switch;
+    if (slider) {
+      while (next_reset <= t + time_tol) next_reset += s.gait.period_s;
+      if (next_reset < t_next) t_next = next_reset;
+    }
     if (!continuous && next_tick < t_next) t_next = next_tick;
     double h = t_next - t;
     const double t_phase = t + 0.5 * h;
@@ -536,16 +588,17 @@ RunFailure RunClosedLoop(const Scenario& s, const ImpedanceScheduleT<T>& schedul
     if (s.environment.kind == EnvironmentKind::kGround) {
       // Contact event: if the foot crosses the ground inside the step, end
       // the step at the crossing (cubic Hermite of the foot height).
-      const double p0 = loop.Penetration(t_phase, out.plant.terms.foot_H);
+      const double p0 = loop.Penetration(t_phase, out.plant.terms.foot_H, ScalarValue(x.zb));
       const Vector3d th1 =
           Vec3<T>(x_next.theta).unaryExpr([](const T& v) { return ScalarValue(v); });
       const Vector3d thd1 =
           Vec3<T>(x_next.thetad).unaryExpr([](const T& v) { return ScalarValue(v); });
-      const double p1 =
-          loop.Penetration(t_phase, ForwardKinematics(s.plant, th1).template cast<T>());
+      const double p1 = loop.Penetration(
+          t_phase, ForwardKinematics(s.plant, th1).template cast<T>(), ScalarValue(x_next.zb));
       if ((p0 > 0.0) != (p1 > 0.0)) {
-        const double v0 = -ScalarValue(out.plant.terms.foot_velocity_H[2]) * h;
-        const double v1 = -(FootJacobian(s.plant, th1) * thd1)[2] * h;
+        const double v0 =
+            -(ScalarValue(out.plant.terms.foot_velocity_H[2]) + ScalarValue(x.zbd)) * h;
+        const double v1 = -((FootJacobian(s.plant, th1) * thd1)[2] + ScalarValue(x_next.zbd)) * h;
         auto hermite = [&](double u) {
           const double u2 = u * u, u3 = u2 * u;
           return (2 * u3 - 3 * u2 + 1) * p0 + (u3 - 2 * u2 + u) * v0 + (-2 * u3 + 3 * u2) * p1 +
@@ -569,7 +622,16 @@ RunFailure RunClosedLoop(const Scenario& s, const ImpedanceScheduleT<T>& schedul
     }
     t = t_next;
     x = x_next;
-    bool finite = true;
+    if (slider) {
+      // In swing the other legs hold the body: locked from lift-off, back at
+      // its nominal height from mid-swing (docs/theory.md section 4).
+      if (gait.InSwing(t + time_tol) && !gait.InSwing(t - time_tol)) x.zbd = T(0.0);
+      if (std::abs(t - next_reset) <= time_tol) {
+        x.zb = T(0.0);
+        x.zbd = T(0.0);
+      }
+    }
+    bool finite = std::isfinite(ScalarValue(x.zb)) && std::isfinite(ScalarValue(x.zbd));
     double worst_speed = 0.0;
     for (int i = 0; i < 3; ++i) {
       finite = finite && std::isfinite(ScalarValue(x.theta[i])) &&

@@ -41,6 +41,14 @@ struct EnvironmentOptions {
   double ground_damping_N_s_per_m = 20.0;
   /// kGround: optional viscous tangential friction, N s/m (0 = frictionless).
   double ground_tangential_damping_N_s_per_m = 0.0;
+  /// kGround: the body's share m_s, kg, riding with the hip on a vertical
+  /// slider in the gait's stance phase (docs/theory.md section 4, "The hip
+  /// on a slider"); 0 = the hip held fixed. In swing the other legs hold
+  /// the body: the slider is locked at lift-off and set back to its
+  /// nominal height at mid-swing, when the terrain changes.
+  double body_mass_kg = 0.0;
+  /// True when the hip rides on the slider.
+  bool slider() const { return kind == EnvironmentKind::kGround && body_mass_kg > 0.0; }
 };
 
 /// Where the controller's force estimate f_hat comes from.

@@ -22,6 +22,7 @@ struct Sample {
   Vector3d force_hat_N;     ///< the controller's estimate f_hat
   double lyapunov_V = 0.0;  ///< V(t) of docs/theory.md section 8 [24], J-like units (kg m^2/s^2)
   bool swing = false;
+  double body_z_m = 0.0;  ///< the hip's height above its nominal one (the slider), m; 0 when held
 };
 
 /// Summary figures of a run.
