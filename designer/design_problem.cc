@@ -249,17 +249,30 @@ bool DesignProblem::IsValid(std::string* error) const {
     bool carried = false;
     for (std::size_t i = 0; i < scenarios.size(); ++i) {
       const sim::EnvironmentOptions& env = scenarios[i].scenario.environment;
+      const std::string field = "scenarios[" + std::to_string(i) + "].environment.";
+      if (env.kind == sim::EnvironmentKind::kGround) {
+        carried = true;
+        if (env.body_mass_kg != b.share_kg())
+          return fail(field + "body_mass_kg: expected " + FormatNumber(b.share_kg()) +
+                      " kg, the body's share that the body section sets");
+      }
       if (env.kind != sim::EnvironmentKind::kStanceForce) continue;
       carried = true;
       if (env.stance_force_N != Vector3d(0.0, 0.0, b.share_N()))
-        return fail("scenarios[" + std::to_string(i) +
-                    "].environment.stance_force_N: expected (0, 0, " + FormatNumber(b.share_N()) +
+        return fail(field + "stance_force_N: expected (0, 0, " + FormatNumber(b.share_N()) +
                     ") N, the body's share that the body section sets");
     }
     if (!carried)
       return fail(
-          "body: no stance-force scenario carries the body's share (docs/theory.md "
+          "body: no stance-force or ground scenario carries the body's share (docs/theory.md "
           "section 10)");
+  } else {
+    for (std::size_t i = 0; i < scenarios.size(); ++i) {
+      if (scenarios[i].scenario.environment.body_mass_kg != 0.0)
+        return fail("scenarios[" + std::to_string(i) +
+                    "].environment.body_mass_kg: set by the problem's body section, which this "
+                    "problem has not (expected 0)");
+    }
   }
   if (start) {
     const StartGains& s = *start;
@@ -293,13 +306,16 @@ bool DesignProblem::IsValid(std::string* error) const {
   return true;
 }
 
-double BodyLoad::share_N() const { return body_mass_kg * kGravity_m_per_s2 / legs_in_stance; }
+double BodyLoad::share_kg() const { return body_mass_kg / legs_in_stance; }
+double BodyLoad::share_N() const { return share_kg() * kGravity_m_per_s2; }
 
 void ApplyBodyLoad(DesignProblem* p) {
   if (!p->body) return;
   for (DesignScenario& d : p->scenarios) {
-    if (d.scenario.environment.kind == sim::EnvironmentKind::kStanceForce)
-      d.scenario.environment.stance_force_N = Vector3d(0.0, 0.0, p->body->share_N());
+    sim::EnvironmentOptions& env = d.scenario.environment;
+    if (env.kind == sim::EnvironmentKind::kStanceForce)
+      env.stance_force_N = Vector3d(0.0, 0.0, p->body->share_N());
+    if (env.kind == sim::EnvironmentKind::kGround) env.body_mass_kg = p->body->share_kg();
   }
 }
 

@@ -262,6 +262,36 @@ FamilyDesign DesignFamily(const DesignProblem& problem, const ScheduleFamilyOpti
   return d;
 }
 
+// The constant schedule is a member of every designed family (its harmonics
+// zero). When the designed search's accepted result validates worse than
+// the accepted best constant one (the search's step is coarser than the
+// validation's, so the two can disagree by a little where the harmonics
+// gain nothing), the constant schedule is the designed one, with its
+// assessment, and a note says so.
+void KeepTheConstantIfItValidatesBetter(const DesignProblem& problem,
+                                        const std::optional<FamilyDesign>& constant,
+                                        FamilyDesign* designed, std::vector<std::string>* notes) {
+  if (!constant || !constant->accepted || !designed->accepted || designed->family.harmonics == 0)
+    return;
+  const double own = designed->validation_objective_m();
+  if (!(constant->validation_objective_m() < own)) return;
+  const ScheduleFamily family(designed->family, problem.bounds, problem.omega_rad_per_s());
+  std::vector<double> x;
+  if (!family.Encode(constant->assessment.schedule, &x, nullptr)) return;
+  designed->x = std::move(x);
+  designed->design_objective_m = constant->design_objective_m;
+  designed->design_evaluation = constant->design_evaluation;
+  designed->assessment = constant->assessment;
+  designed->assessment.label = designed->label;
+  designed->score =
+      ScoreOf(designed->label, designed->assessment.certified, designed->assessment.validation);
+  notes->push_back("the designed search's schedule validated at " + FormatNumber(1e3 * own) +
+                   " mm, above the best constant one's " +
+                   FormatNumber(1e3 * constant->validation_objective_m()) +
+                   " mm (each scenario's own dt): the designed schedule is that constant one, "
+                   "a member of its family");
+}
+
 // Designed / baseline validation objective, NaN unless both validated (and,
 // for a certifiable baseline, accepted).
 double Ratio(const FamilyDesign& designed, const std::optional<FamilyDesign>& baseline,
@@ -443,6 +473,7 @@ DesignResult Design(const DesignProblem& problem, const ProgressCallback& progre
   r.designed =
       DesignFamily(problem, problem.family, designed_starts, r.profile, &pool, validation, progress,
                    problem.family.harmonics > 0 ? "designed" : "constant", warm.designed);
+  KeepTheConstantIfItValidatesBetter(problem, r.constant, &r.designed, &r.notes);
   if (PaperScheduleApplies(problem.leg, problem.gait)) {
     r.paper = Assess(problem, PaperSchedule(), r.profile, validation, "paper Table 1");
   }

@@ -4,16 +4,19 @@
 // The adjoint. At a fixed controller rate the schedule enters a run only
 // through the gains g_k the controller reads at tick k (9 diagonal or 18
 // symmetric entries of H, D, K). Let S_k = (theta, thetad, z, tau_held) be
-// the state at tick k before its update. The update U_k maps (S_k, g_k) to
+// the state at tick k before its update, with the slider's zb and zbd
+// (the hip's height and rate, 0 when the hip is held). The update U_k maps
+// (S_k, g_k) to
 // the observer state, held torque and force estimate (z'_k, tau'_k,
-// fhat'_k) (ClosedLoop::UpdateFrom()); theta and thetad pass through. Over
+// fhat'_k) (ClosedLoop::UpdateFrom()); theta, thetad, zb and zbd pass
+// through. Over
 // the interval to the next tick the held torque and estimate are constant
 // and the observer does not move, so everything a run computes there
-// (theta and thetad at t_{k+1}, the squared residuals of the samples in
-// between and any new maximum of |f| or |tau_i|) is a function V_k of the
-// 12 numbers P_k = (theta, thetad, tau'_k, fhat'_k) alone, and
-// z_{k+1} = z'_k, tau_{k+1} = tau'_k. The forward passes run the scenario
-// on Jets whose lanes are P_k, reseeded after every update: 12 /
+// (theta, thetad, zb and zbd at t_{k+1}, the squared residuals of the
+// samples in between and any new maximum of |f| or |tau_i|) is a function
+// V_k of the 14 numbers P_k = (theta, thetad, zb, zbd, tau'_k, fhat'_k)
+// alone, and z_{k+1} = z'_k, tau_{k+1} = tau'_k. The forward passes run the
+// scenario on Jets whose lanes are P_k, reseeded after every update: 14 /
 // kJacobianLanes passes (2 of 8 lanes), whatever the family. They keep per interval the local
 // Jacobian dV_k = d(theta, thetad)_{k+1}/dP_k and the gradient c_k of its
 // squared residuals, and per tick the update's Jacobian
@@ -53,14 +56,19 @@ namespace {
 using Jet = ceres::Jet<double, kJacobianLanes>;
 
 // P_k, the lanes of the forward passes: theta (0-2, rad), thetad (3-5,
-// rad/s), held torque tau' (6-8, N m), held force estimate fhat' (9-11, N).
-constexpr int kPostLanes = 12;
-// The rows of dV_k: theta and thetad at the next tick.
-constexpr int kMovingRows = 6;
-// The inputs of U_k, in lanes: theta (0-2), thetad (3-5), observer state z
-// (6-8), held torque tau_old (9-11), then the gain entries (GainEntries()).
-// The first kMovingRows are the ones the controller's model depends on.
-constexpr int kStateLanes = 12;
+// rad/s), the slider's zb (6, m) and zbd (7, m/s), held torque tau' (8-10,
+// N m), held force estimate fhat' (11-13, N).
+constexpr int kPostLanes = 14;
+// The rows of dV_k: theta, thetad, zb and zbd at the next tick.
+constexpr int kMovingRows = 8;
+constexpr int kTauLane = 8, kForceHatLane = 11;
+// The inputs of U_k, in lanes: theta (0-2), thetad (3-5), zb (6), zbd (7),
+// observer state z (8-10), held torque tau_old (11-13), then the gain
+// entries (GainEntries()). The first kMovingRows are the ones the plant
+// moves (the controller's model reads theta and thetad; kExact feedback
+// the slider's height too).
+constexpr int kStateLanes = 14;
+constexpr int kZLane = 8, kTauOldLane = 11;
 // The outputs of U_k, in rows: z' (0-2), tau' (3-5), fhat' (6-8).
 constexpr int kUpdateRows = 9;
 // J and the four maxima (peak |f|, max |tau_1..3|): the sweep's outputs.
@@ -142,6 +150,7 @@ struct TickInputs {
   bool first = false;
   GaitSample desired;
   Vector3d theta, thetad, z, tau_old;  ///< rad, rad/s, N, N m
+  double zb = 0.0, zbd = 0.0;          ///< the slider's height and rate, m, m/s
   ImpedanceGains<double> gains;
 };
 
@@ -179,6 +188,7 @@ sim::HeldControl<Jet> UpdateChunk(const sim::ClosedLoop<Jet>& loop, const TickIn
                                   MeasuredAtTick* measured, std::vector<double>* out) {
   const int update_lanes = kStateLanes + static_cast<int>(entries.size());
   Vec3<Jet> theta, thetad, z, tau_old;
+  Jet zb(in.zb), zbd(in.zbd);
   ImpedanceGains<Jet> gains{in.gains.H.cast<Jet>(), in.gains.D.cast<Jet>(), in.gains.K.cast<Jet>()};
   for (int r = 0; r < 3; ++r) {
     theta[r] = Jet(in.theta[r]);
@@ -186,12 +196,20 @@ sim::HeldControl<Jet> UpdateChunk(const sim::ClosedLoop<Jet>& loop, const TickIn
     z[r] = Jet(in.z[r]);
     tau_old[r] = Jet(in.tau_old[r]);
   }
-  Vec3<Jet>* state[4] = {&theta, &thetad, &z, &tau_old};
+  // The state lane's scalar (the layout of kStateLanes).
+  auto state_lane = [&](int lane) -> Jet& {
+    if (lane < 3) return theta[lane];
+    if (lane < 6) return thetad[lane - 3];
+    if (lane == 6) return zb;
+    if (lane == 7) return zbd;
+    if (lane < kTauOldLane) return z[lane - kZLane];
+    return tau_old[lane - kTauOldLane];
+  };
   for (int l = 0; l < kJacobianLanes; ++l) {
     const int lane = UpdateLane(chunk, l, update_lanes);
     if (lane < 0) continue;
     if (lane < kStateLanes) {
-      (*state[lane / 3])[lane % 3].v[l] = 1.0;
+      state_lane(lane).v[l] = 1.0;
     } else {
       const GainEntry& e = entries[static_cast<std::size_t>(lane - kStateLanes)];
       Mat3<Jet>& M = GainMatrix(gains, e.m);
@@ -202,7 +220,7 @@ sim::HeldControl<Jet> UpdateChunk(const sim::ClosedLoop<Jet>& loop, const TickIn
   const bool model_chunk = chunk < kPasses;
   if (model_chunk) {
     measured->model = loop.MeasuredModel(theta, thetad);
-    measured->force_true = loop.FeedbackForce(in.t_s, theta, thetad);
+    measured->force_true = loop.FeedbackForce(in.t_s, theta, thetad, zb, zbd);
     measured->model_value = Constant(measured->model);
     measured->force_value = Values(measured->force_true).cast<Jet>();
   }
@@ -292,6 +310,9 @@ void TrackingObjective::RunAdjointPass(int i, const ScheduleFamily& family, cons
           for (int l = 0; l < kJacobianLanes; ++l) out->jacobian.push_back((*v)[r].v[l]);
         }
       }
+      for (const Jet* v : {&state->zb, &state->zbd}) {
+        for (int l = 0; l < kJacobianLanes; ++l) out->jacobian.push_back(v->v[l]);
+      }
     }
     // What the update reads, as in ControlUpdate() (the same noise draw).
     TickInputs in;
@@ -302,6 +323,8 @@ void TrackingObjective::RunAdjointPass(int i, const ScheduleFamily& family, cons
     in.theta = Values(state->theta);
     in.thetad = Values(state->thetad);
     in.z = Values(state->z);
+    in.zb = state->zb.a;
+    in.zbd = state->zbd.a;
     in.tau_old = Values(loop->held_torque());
     const bool stance_gains = family.switched() && !in.desired.swing;
     in.gains = sim::ScheduleGains(stance_gains ? stance_d : s_d, t);
@@ -318,9 +341,12 @@ void TrackingObjective::RunAdjointPass(int i, const ScheduleFamily& family, cons
       state->theta[r] = SeededJet<kJacobianLanes, Jet>(in.theta[r], r, chunk);
       state->thetad[r] = SeededJet<kJacobianLanes, Jet>(in.thetad[r], 3 + r, chunk);
       state->z[r] = Jet(u.z[r].a);
-      held.tau[r] = SeededJet<kJacobianLanes, Jet>(u.tau[r].a, 6 + r, chunk);
-      held.force_hat[r] = SeededJet<kJacobianLanes, Jet>(u.force_hat[r].a, 9 + r, chunk);
+      held.tau[r] = SeededJet<kJacobianLanes, Jet>(u.tau[r].a, kTauLane + r, chunk);
+      held.force_hat[r] =
+          SeededJet<kJacobianLanes, Jet>(u.force_hat[r].a, kForceHatLane + r, chunk);
     }
+    state->zb = SeededJet<kJacobianLanes, Jet>(in.zb, 6, chunk);
+    state->zbd = SeededJet<kJacobianLanes, Jet>(in.zbd, 7, chunk);
     loop->Hold(held);
     out->tick_s.push_back(t);
     out->stance_gains.push_back(stance_gains ? 1 : 0);
@@ -359,7 +385,8 @@ void TrackingObjective::FinishAdjoint(int i, const ScheduleFamily& family, const
   const int schedules = family.switched() ? 2 : 1;
   std::vector<Matrix> cbar(static_cast<std::size_t>(schedules) * (2 * N + 1),
                            Matrix::Zero(G, kOutputs));
-  // lambda = dJ/dS_{k+1} in the update's state lanes (theta, thetad, z, tau).
+  // lambda = dJ/dS_{k+1} in the update's state lanes (theta, thetad, zb,
+  // zbd, z, tau).
   Matrix lambda = Matrix::Zero(kStateLanes, kOutputs);
   Matrix pbar(kPostLanes, kOutputs), dV(kMovingRows, kPostLanes);
   Matrix post(kUpdateRows, kOutputs), dU(kUpdateRows, UL), inbar(UL, kOutputs);
@@ -384,9 +411,9 @@ void TrackingObjective::FinishAdjoint(int i, const ScheduleFamily& family, const
     if (k < K - 1) pbar.noalias() += dV.transpose() * lambda.topRows(kMovingRows);
     // The bars of the update's outputs: z' and tau' also pass through to
     // the next tick's state.
-    post.middleRows(0, 3) = lambda.middleRows(6, 3);
-    post.middleRows(3, 3) = pbar.middleRows(6, 3) + lambda.middleRows(9, 3);
-    post.middleRows(6, 3) = pbar.middleRows(9, 3);
+    post.middleRows(0, 3) = lambda.middleRows(kZLane, 3);
+    post.middleRows(3, 3) = pbar.middleRows(kTauLane, 3) + lambda.middleRows(kTauOldLane, 3);
+    post.middleRows(6, 3) = pbar.middleRows(kForceHatLane, 3);
     for (int c = 0; c < update_chunks; ++c) {
       const AdjointPass& p = passes[c % kPasses];
       const std::size_t block =

@@ -49,15 +49,25 @@ ScenarioRun TrackingObjective::RunScenario(int index, const ImpedanceScheduleT<T
   const double stance_weight = problem_.weights.stance_weight;
   const bool ground = sc.environment.kind == sim::EnvironmentKind::kGround;
   // A problem with a body: a stance-force scenario carries the body's share
-  // and has no ground to press into, so the normal-axis error in stance is
-  // the leg giving way under it (the body's sag, docs/theory.md section 10).
+  // and has no ground to press into, and on ground the hip rides on the
+  // slider carrying it, so in either the normal-axis error in stance is the
+  // leg giving way under the share (the body's sag, docs/theory.md section
+  // 10): raised ground lifts the body instead of being pressed into.
   const bool carries_load =
-      problem_.body && sc.environment.kind == sim::EnvironmentKind::kStanceForce;
+      problem_.body &&
+      (sc.environment.kind == sim::EnvironmentKind::kStanceForce || sc.environment.slider());
   const double sag_allowance = problem_.body ? problem_.body->max_sag_m : 0.0;
+  // On the slider the ground carries the weight of the body's share and the
+  // leg in stance; only the force beyond it is pressing (N, up).
+  const double carried_weight_N = sc.environment.slider()
+                                      ? (sc.environment.body_mass_kg + sc.plant.link[0].mass_kg +
+                                         sc.plant.link[1].mass_kg + sc.plant.link[2].mass_kg) *
+                                            kGravity_m_per_s2
+                                      : 0.0;
   ScenarioRun run;
   double sum_f2 = 0.0, sum_total = 0.0;
   int k = 0;
-  auto sink = [&](double t, const sim::State<T>&, const sim::StageOutputs<T>& o, double) {
+  auto sink = [&](double t, const sim::State<T>& x, const sim::StageOutputs<T>& o, double) {
     double f_norm2 = 0.0;
     for (int i = 0; i < 3; ++i) {
       f_norm2 += ScalarValue(o.force[i]) * ScalarValue(o.force[i]);
@@ -94,7 +104,9 @@ ScenarioRun TrackingObjective::RunScenario(int index, const ImpedanceScheduleT<T
           e[2] = ScalarValue(e[2]) > sag_allowance ? e[2] - T(sag_allowance) : T(0.0);
         }
       } else if (ground) {
-        const double z_g = sim::GroundUnderFoot(sc, k * interval).height_m;
+        // The ground in frame H: the body may be held off its nominal
+        // height until mid-swing (the slider).
+        const double z_g = sim::GroundUnderFoot(sc, k * interval).height_m - ScalarValue(x.zb);
         if (o.desired.position_H[2] < z_g) {
           // The desired path runs into the ground: only rising above the
           // ground counts.
@@ -104,10 +116,17 @@ ScenarioRun TrackingObjective::RunScenario(int index, const ImpedanceScheduleT<T
       }
       const Vec3<T> fe = o.force - o.force_hat;
       const double w_p = swing ? 1.0 : stance_weight;
-      // w_c prices pressing into the ground; a stance-force scenario's
-      // force is prescribed (the body's share), not chosen by the gains.
+      // w_c prices pressing into the ground; in stance, a stance-force
+      // scenario's force is prescribed (the body's share) and the slider's
+      // carries the body, which no gain can change.
       Vec3<T> priced = o.force;
-      if (carries_load) priced.setZero();
+      if (carries_load && !swing) {
+        if (carried_weight_N > 0.0) {
+          priced[2] -= carried_weight_N;
+        } else {
+          priced.setZero();
+        }
+      }
       record(k, w_p, e, fe, priced, o.tau);
       if constexpr (std::is_same_v<T, double>) {
         if (trace) {
@@ -134,7 +153,9 @@ ScenarioRun TrackingObjective::RunScenario(int index, const ImpedanceScheduleT<T
         }
       }
       sum_f2 += f2;
-      sum_total += w_p * (e2 + w_f * f2 + w_c * (carries_load ? 0.0 : f_norm2) + w_tau * tau2);
+      double priced2 = 0.0;
+      for (int i = 0; i < 3; ++i) priced2 += ScalarValue(priced[i]) * ScalarValue(priced[i]);
+      sum_total += w_p * (e2 + w_f * f2 + w_c * priced2 + w_tau * tau2);
       run.max_error_m = std::max(run.max_error_m, std::sqrt(e2_all));
       ++k;
     }

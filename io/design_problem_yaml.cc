@@ -300,6 +300,11 @@ DesignProblem ReadDesignProblem(const YamlNode& root) {
             .Fail(
                 "is set by the body section (the body's share, body.mass_kg x 9.81 / "
                 "body.legs_in_stance, up at the foot in stance); remove it");
+      if (env && env->Has("body_mass_kg"))
+        env->Required("body_mass_kg")
+            .Fail(
+                "is set by the body section (the body's share, body.mass_kg / "
+                "body.legs_in_stance, on the hip's slider in stance); remove it");
     }
     design::ApplyBodyLoad(&p);
   }

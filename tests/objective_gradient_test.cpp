@@ -202,6 +202,27 @@ TEST(ObjectiveGradient, AdjointEqualsForwardModeOnTheDefaultProblem) {
   ExpectSameGradient(p, ScheduleFamily(o, p.bounds, p.omega_rad_per_s()), 15, 1);
 }
 
+// With a body the ground scenario's hip rides on the slider: its zb and zbd
+// are lanes of P_k, locked and reset inside the intervals, and kExact
+// feedback reads the slider's height at the tick.
+TEST(ObjectiveGradient, AdjointEqualsForwardModeWithTheHipOnItsSlider) {
+  for (const char* feedback : {"observer", "exact"}) {
+    DesignProblem p = Problem(false, feedback);
+    p.body = BodyLoad{2.4, 3.0, 0.0146};
+    ApplyBodyLoad(&p);
+    // Ground 8 mm below the stance path, so that the body drops onto it and
+    // the impact (the peak force) depends on the gains; the run goes past
+    // lift-off (the slider locks) and mid-swing (it is reset).
+    p.scenarios[1].scenario.environment.ground[0].height_m = p.gait.z_stance_m - 0.008;
+    p.scenarios[1].scenario.integration.duration_s = p.gait.period_s + 0.6 * p.gait.swing_s;
+    std::string why;
+    ASSERT_TRUE(p.IsValid(&why)) << why;
+    ASSERT_TRUE(p.scenarios[1].scenario.environment.slider()) << feedback;
+    ExpectSameGradient(
+        p, ScheduleFamily({1, MatrixStructure::kDiagonal}, p.bounds, p.omega_rad_per_s()), 16, 1);
+  }
+}
+
 TEST(ObjectiveGradient, DoesNotDependOnTheThreadCount) {
   const DesignProblem p = Problem();
   const ScheduleFamily f({2, MatrixStructure::kDiagonal}, p.bounds, p.omega_rad_per_s());
@@ -213,9 +234,9 @@ TEST(ObjectiveGradient, DoesNotDependOnTheThreadCount) {
   EXPECT_EQ(one.limits, three.limits);
 }
 
-// kCheapest: the adjoint costs ceil(12 / 4) = 3 passes per fixed-rate
-// scenario whatever the family (its lanes are the 12 numbers a control
-// update holds), forward mode ceil(n / 4); each pass counts one simulation,
+// kCheapest: the adjoint costs ceil(14 / 8) = 2 passes per fixed-rate
+// scenario whatever the family (its lanes are the 14 numbers a control
+// update holds), forward mode ceil(n / 8); each pass counts one simulation,
 // and a tie goes to forward mode. A continuous controller has no ticks:
 // forward mode always.
 TEST(ObjectiveGradient, TakesTheMethodWithFewerPasses) {
@@ -228,11 +249,11 @@ TEST(ObjectiveGradient, TakesTheMethodWithFewerPasses) {
   ASSERT_EQ(big.size(), 82);
   ASSERT_EQ(constant.size(), 10);
   ASSERT_EQ(switched.size(), 20);
-  // Passes per scenario: the adjoint's over the 12 post-update lanes, and
+  // Passes per scenario: the adjoint's over the 14 post-update lanes, and
   // forward mode's over the decision variables; the adjoint only when it
   // needs fewer (kJacobianLanes 8: 2 against 11, 2 and 3).
   auto chunks = [](int lanes) { return (lanes + kJacobianLanes - 1) / kJacobianLanes; };
-  const int adjoint = chunks(12);
+  const int adjoint = chunks(14);
   auto cheapest = [&](const ScheduleFamily& f) { return std::min(adjoint, chunks(f.size())); };
   EXPECT_EQ(GradientAt(p, big, Point(big, p, 9), TrackingObjective::GradientMode::kCheapest, 2)
                 .simulations,

@@ -239,12 +239,16 @@ struct AcceptanceOptions {
 
 /// The body's share the leg carries in stance (docs/theory.md section 10,
 /// "The body's load in stance"): in every stance-force scenario the
-/// environment pushes the foot up with share_N() in the stance phase, and the
+/// environment pushes the foot up with share_N() in the stance phase; in
+/// every ground scenario the hip rides on a vertical slider carrying
+/// share_kg() in the stance phase (environment.body_mass_kg). In both the
 /// foot's rise beyond max_sag_m (the body's sag) counts in the objective.
 struct BodyLoad {
   double body_mass_kg = 0.0;    ///< the mass the legs in stance carry, kg
   double legs_in_stance = 0.0;  ///< how many legs share it (e.g. 4 x the duty factor)
   double max_sag_m = 0.0;       ///< the sag the stance stiffness should hold the share within, m
+  /// m_b / n, kg.
+  double share_kg() const;
   /// m_b g / n, N.
   double share_N() const;
 };
@@ -315,7 +319,8 @@ struct DesignProblem {
 };
 
 /// Sets the stance force of every stance-force scenario of `p` to the body's
-/// share, (0, 0, p->body->share_N()) in frame H; nothing without a body.
+/// share, (0, 0, p->body->share_N()) in frame H, and the slider's mass of
+/// every ground scenario to share_kg(); nothing without a body.
 void ApplyBodyLoad(DesignProblem* p);
 
 }  // namespace vic::design
