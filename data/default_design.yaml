@@ -8,18 +8,21 @@
 # controller's model of the leg has mass errors, it runs at 500 Hz with the
 # torque held between updates and the disturbance observer as its only force
 # information, the actuators saturate, the joint measurements are noisy, the
-# foot starts off its path, and in stance it meets the paper's 0.3 N force
-# in one scenario and, in the other, terrain whose height and stiffness
-# change from one gait cycle to the next, so that the foot touches down
-# early, on soft and on stiff ground, or not at all where the ground lies
-# below the stance path (the hip is held, so nothing lowers the foot onto
-# it: that cycle is one of free motion). With an exact model, exact force
-# and zero initial error the closed loop would track perfectly whatever the
-# gains, and there would be nothing to design.
+# foot starts off its path, and in stance the leg carries its share of the
+# robot's body: as a force up at the foot with the hip held in one
+# scenario and, in the other, on terrain whose height and stiffness change
+# from one gait cycle to the next, with the hip on a vertical slider that
+# carries the share (docs/theory.md section 4), so that the foot touches
+# down early on raised ground, the body drops onto lower ground, and raised
+# ground lifts the body. With an exact model, exact force and zero initial
+# error the closed loop would track perfectly whatever the gains, and there
+# would be nothing to design.
 #
-# The trade-off this problem is about: stiff in swing for accuracy,
-# compliant from touch-down on, where the ground stands up to 20 mm above
-# the desired stance path and the peak contact force is limited. A constant
+# The trade-off this problem is about: stiff in swing for accuracy, stiff
+# enough in stance to hold the body within its sag, and compliant and
+# damped at touch-down, where the ground stands 10 mm below to 20 mm above
+# the desired stance path and the contact force beyond the weight carried
+# is priced and its peak limited. A constant
 # schedule must pick one normal stiffness for both; a switched one (the
 # baseline `vic design` also searches) jumps between two sets at the desired
 # gait's touch-down and lift-off and cannot be certified; the designed
@@ -98,12 +101,12 @@ limits:
 
 # The objective (docs/theory.md section 10): the foot error in swing (all
 # axes; where the ground stands above the desired path only the height
-# above the ground counts) and in stance along the ground (x, y), as a
-# weighted RMS at the control ticks; the normal-axis error in contact is
-# not rewarded. The contact-force term prices pressing: 10 N of contact
-# force costs as much as 1 mm of error (w_c = (1 mm / 10 N)^2), so holding
-# the desired path 20 mm into the ground with K_z = 2000 N/m (about 33 N on
-# the 10000 N/m ground) costs about 3.3 mm.
+# above the ground counts) and in stance along the ground (x, y), plus the
+# body's sag beyond body.max_sag_m, as a weighted RMS at the control ticks.
+# The contact-force term prices pressing: 10 N of contact force beyond the
+# weight the ground carries costs as much as 1 mm of error (w_c = (1 mm /
+# 10 N)^2), so a touch-down that overshoots the weight by 30 N costs about
+# 3 mm while it lasts.
 objective:
   stance_weight: 1
   contact_force_weight_m2_per_N2: 1.0e-8
@@ -112,15 +115,24 @@ objective:
 # (lambda(M_e) = 0.13-0.53 kg along this gait), moderately stiff and damped.
 start: {H_kg: 0.2, D_N_s_per_m: 24, K_N_per_m: 800, alpha_per_s: 5}
 
+# The body the legs carry (docs/theory.md section 10, "The body's load in
+# stance"): the paper gives no body mass, so the body is a quadruped's
+# whose four legs are this one, with Go1's body-to-leg mass ratio (5.561 kg
+# over 1.885 kg, 2.95): 2.95 x 0.8 kg = 2.36 kg, over 4 x 0.75 = 3 legs in
+# stance: a share of 0.787 kg, 7.72 N. It sets the stance force of the
+# stance-force scenario and the slider's mass of the ground scenario; the
+# leg should hold the share within a sag of 0.02 L = 14.64 mm.
+body: {mass_kg: 2.36, legs_in_stance: 3, max_sag_m: 0.01464}
+
 scenarios:
-  # The paper's Figs. 8-11 scenario made real: 0.3 N in stance.
-  - name: stance force 0.3 N
+  # The paper's Figs. 8-11 scenario made real: the hip held, the body's
+  # share up at the foot in stance.
+  - name: body load
     weight: 1
     controller_model:
       mass_scale: [1.2, 0.8, 1.2]   # the controller's masses: hip +20 %, thigh -20 %, calf +20 %
     environment:
-      kind: stance-force
-      stance_force_N: [0, 0, 0.3]
+      kind: stance-force           # the body's share, set by the body section
     controller:
       rate_Hz: 500                  # zero-order hold between updates
       force_feedback: observer      # the observer of docs/theory.md section 6: no force sensor
@@ -143,7 +155,7 @@ scenarios:
     environment:
       kind: ground
       ground:
-        - {stiffness_N_per_m: 2000,  height_m: -0.492}   # soft, 10 mm below: never touched
+        - {stiffness_N_per_m: 2000,  height_m: -0.492}   # soft, 10 mm below: the body drops onto it
         - {stiffness_N_per_m: 50000, height_m: -0.467}   # stiff, 15 mm above: early touch-down
         - {stiffness_N_per_m: 10000, height_m: -0.462}   # 20 mm above
         - {stiffness_N_per_m: 25000, height_m: -0.477}   # 5 mm above

@@ -131,7 +131,7 @@ class Builder {
     n_stance_ = std::max(1.0, facts_.legs * duty);
     share_kg_ = facts_.body_mass_kg / n_stance_;
     const double W = (m_leg + share_kg_) * kGravity_m_per_s2;
-    force_scale_ = (m_leg + share_kg_) / ref::kLegMass_kg;
+    force_scale_ = (m_leg + share_kg_) / ref::kStandingMass_kg;
     stiffness_scale_ = force_scale_ / length_scale_;
     // The ground against the leg's own weight: the foot's contact frequency
     // sqrt(k / m_foot) then scales as sqrt(g / L), as the gait's does.
@@ -140,8 +140,8 @@ class Builder {
         ") over n = " + "max(1, " + std::to_string(facts_.legs) + " legs x duty " + Num(duty) +
         ") = " + Num(n_stance_) + " legs in stance");
     Say("standing load W = (m_leg " + Num(m_leg) + " kg + m_b / n " + Num(share_kg_) +
-        " kg) g = " + Num(W) + " N; forces scale by W / (" + Num(ref::kLegMass_kg) +
-        " kg g) = " + Num(force_scale_) +
+        " kg) g = " + Num(W) + " N; forces scale by W / (" + Num(ref::kStandingMass_kg) +
+        " kg g, the paper leg's with its body's share) = " + Num(force_scale_) +
         ", stiffnesses by that over the length scale = " + Num(stiffness_scale_) +
         "; the ground's by the leg's own weight over the paper leg's, over the length scale = " +
         Num(ground_scale_));

@@ -19,9 +19,21 @@ LegDesignProblem BuildLegDesignProblem(const LegDesignRequest& request,
   options.foot_link = request.foot_link;
   const LegModel leg = LoadUrdfLeg(request.urdf_path, options, &out.urdf);
   design::LegProblemFacts facts;
+  namespace ref = design::paper_reference;
+  // A URDF whose root has no mass (a leg on its own) is given a
+  // quadruped's body by rule, unless a body is stated.
+  const bool by_rule = !request.body_mass_kg && !(out.urdf.body_mass_kg > 0.0);
   if (request.body_mass_kg) {
     facts.body_mass_kg = *request.body_mass_kg;
     facts.body_source = "stated";
+  } else if (by_rule) {
+    double m_leg = 0.0;
+    for (const LinkInertia& l : leg.link) m_leg += l.mass_kg;
+    facts.body_mass_kg = ref::kBodyToLegMass * m_leg;
+    facts.body_source = "the URDF's root link '" + out.urdf.body_link +
+                        "' has no mass: " + FormatNumber(ref::kBodyToLegMass) +
+                        " x the leg's mass, Go1's body to leg, on " +
+                        std::to_string(ref::kRuleLegs) + " legs (--body-mass states one)";
   } else {
     facts.body_mass_kg = out.urdf.body_mass_kg;
     facts.body_source =
@@ -30,7 +42,7 @@ LegDesignProblem BuildLegDesignProblem(const LegDesignRequest& request,
   if (request.legs) {
     facts.legs = *request.legs;
   } else {
-    facts.legs = std::max(1, out.urdf.legs);
+    facts.legs = by_rule ? ref::kRuleLegs : std::max(1, out.urdf.legs);
   }
   if (!request.gait_path.empty()) facts.gait = LoadGaitYaml(request.gait_path);
   design::LegProblem lp;

@@ -134,23 +134,24 @@ TEST(DefaultDesignProblem, IsValidAndMakesGainsMatter) {
 // The body section sets every stance-force scenario's stance force to the
 // body's share; a scenario that states its own, or a problem with no
 // stance-force scenario to carry it, is an error naming the field.
-TEST(DesignProblemYaml, TheBodySectionLoadsEveryStanceForceScenarioWithItsShare) {
+TEST(DesignProblemYaml, TheBodySectionLoadsEveryStanceForceAndGroundScenarioWithItsShare) {
   using vic::testing::Edit;
-  // The default problem with a body: 4 kg over 3 legs in stance.
-  const std::string text = Edit(
-      Edit(io::DefaultDesignProblemText(),
-           "\nscenarios:", "\nbody: {mass_kg: 4, legs_in_stance: 3, max_sag_m: 0.005}\nscenarios:"),
-      "      stance_force_N: [0, 0, 0.3]\n", "");
+  // The default problem carries a body: 2.36 kg over 3 legs in stance.
+  const std::string text = io::DefaultDesignProblemText();
   auto read = [](const std::string& t) {
     return io::ReadDesignProblem(io::YamlNode::LoadString(t, "p.yaml"));
   };
   const DesignProblem d = read(text);
   ASSERT_TRUE(d.body.has_value());
-  EXPECT_EQ(d.body->max_sag_m, 0.005);
-  const double share = 4.0 * kGravity_m_per_s2 / 3.0;
+  EXPECT_EQ(d.body->body_mass_kg, 2.36);
+  EXPECT_EQ(d.body->legs_in_stance, 3.0);
+  EXPECT_EQ(d.body->max_sag_m, 0.01464);
+  const double share = 2.36 / 3.0 * kGravity_m_per_s2;  // m_b / n, then g (BodyLoad)
   EXPECT_EQ(d.body->share_N(), share);
   EXPECT_EQ(d.scenarios[0].scenario.environment.stance_force_N, Vector3d(0.0, 0.0, share));
-  EXPECT_FALSE(io::DefaultDesignProblem().body.has_value());
+  // The ground scenario's hip rides on the slider carrying the share's mass.
+  ASSERT_EQ(d.scenarios[1].scenario.environment.kind, sim::EnvironmentKind::kGround);
+  EXPECT_EQ(d.scenarios[1].scenario.environment.body_mass_kg, 2.36 / 3.0);
   auto load = [&](const std::string& t) { return [&, t] { read(t); }; };
   vic::testing::ExpectInputError(
       load(Edit(text, "      kind: stance-force",
@@ -158,9 +159,22 @@ TEST(DesignProblemYaml, TheBodySectionLoadsEveryStanceForceScenarioWithItsShare)
       {"p.yaml", "stance_force_N", "body section"}, "a stance force beside the body section");
   vic::testing::ExpectInputError(load(Edit(text, "legs_in_stance: 3", "legs_in_stance: 0")),
                                  {"p.yaml", "body.legs_in_stance"}, "no legs in stance");
-  vic::testing::ExpectInputError(load(Edit(text, "      kind: stance-force", "      kind: free")),
-                                 {"p.yaml", "body", "stance-force"},
-                                 "no scenario to carry the body");
+  vic::testing::ExpectInputError(load(Edit(text, "      damping_N_s_per_m: 20",
+                                           "      damping_N_s_per_m: 20\n      body_mass_kg: 1")),
+                                 {"p.yaml", "body_mass_kg", "body section"},
+                                 "a slider's mass beside the body section");
+  // No scenario that could carry it: the problem says so.
+  DesignProblem no_carrier = d;
+  for (DesignScenario& s : no_carrier.scenarios) s.scenario.environment = sim::EnvironmentOptions{};
+  std::string why;
+  EXPECT_FALSE(no_carrier.IsValid(&why));
+  EXPECT_NE(why.find("no stance-force or ground scenario carries"), std::string::npos) << why;
+  // Without a body section a scenario may not carry one of its own.
+  DesignProblem unbodied = d;
+  unbodied.body.reset();
+  unbodied.scenarios[0].scenario.environment.stance_force_N = Vector3d(0.0, 0.0, 0.3);
+  EXPECT_FALSE(unbodied.IsValid(&why));
+  EXPECT_NE(why.find("scenarios[1].environment.body_mass_kg"), std::string::npos) << why;
 }
 
 TEST(DesignProblemYaml, FuzzSeedsAreValidProblems) {

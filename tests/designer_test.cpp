@@ -110,11 +110,17 @@ TEST(Designer, ThePaperScheduleAppliesOnlyToThePapersLegAndGait) {
       io::LoadLegYaml(std::string(VIC_SOURCE_DIR) + "/data/go1_leg.yaml"), GaitParameters{}));
 }
 
-// The default problem with one short search (10 gradient evaluations, one
-// start, no baselines): its schedule leans on C4 between the 64 design
-// samples, and the certifier sends it back.
+// The default problem without its body (the hip held, 0.3 N in stance)
+// and with one short search (10 gradient evaluations, one start, no
+// baselines): its schedule, compliant in stance, leans on C4 between the 64
+// design samples, and the certifier sends it back.
 DesignProblem ShortDefaultSearch() {
   DesignProblem p = io::DefaultDesignProblem();
+  p.body.reset();
+  for (DesignScenario& d : p.scenarios) {
+    d.scenario.environment.stance_force_N = Vector3d(0.0, 0.0, 0.3);
+    d.scenario.environment.body_mass_kg = 0.0;
+  }
   p.search.gradient_evaluations = 10;
   p.search.random_starts = 0;
   p.search.best_point_restarts = 0;

@@ -29,9 +29,13 @@ const sim::Scenario& ScenarioOfKind(const DesignProblem& p, sim::EnvironmentKind
 
 TEST(ScaledDesignProblem, OnThePaperLegGivesThePaperDefaultProblem) {
   // The rules scale from the paper leg's default problem: applied to that
-  // leg (no body, 15 N m joints) they must give its numbers back.
+  // leg (15 N m joints, the rule's body of 2.95 x 0.8 kg on 4 legs) they
+  // must give its numbers back.
   const DesignProblem want = io::DefaultDesignProblem();
-  const LegProblem got = ScaledDesignProblem(want.leg, LegProblemFacts{});
+  LegProblemFacts facts;
+  facts.body_mass_kg = paper_reference::kBodyMass_kg;
+  facts.legs = paper_reference::kRuleLegs;
+  const LegProblem got = ScaledDesignProblem(want.leg, facts);
   const DesignProblem& p = got.problem;
   const GaitParameters &g = p.gait, &w = want.gait;
   EXPECT_NEAR(g.period_s, w.period_s, 1e-12);
@@ -59,8 +63,13 @@ TEST(ScaledDesignProblem, OnThePaperLegGivesThePaperDefaultProblem) {
   EXPECT_EQ(ground.integration.initial_position_error_m,
             want_ground.integration.initial_position_error_m);
   const sim::Scenario& load = ScenarioOfKind(p, sim::EnvironmentKind::kStanceForce);
-  EXPECT_NEAR(load.environment.stance_force_N.z(), 0.3, 1e-12);
-  EXPECT_FALSE(p.body);
+  const sim::Scenario& want_load = ScenarioOfKind(want, sim::EnvironmentKind::kStanceForce);
+  EXPECT_NEAR(load.environment.stance_force_N.z(), want_load.environment.stance_force_N.z(), 1e-12);
+  ASSERT_TRUE(p.body && want.body);
+  EXPECT_NEAR(p.body->body_mass_kg, want.body->body_mass_kg, 1e-12);
+  EXPECT_NEAR(p.body->legs_in_stance, want.body->legs_in_stance, 1e-12);
+  EXPECT_NEAR(p.body->max_sag_m, want.body->max_sag_m, 1e-12);
+  EXPECT_NEAR(ground.environment.body_mass_kg, want_ground.environment.body_mass_kg, 1e-12);
   EXPECT_EQ(p.family.harmonics, want.family.harmonics);
   EXPECT_EQ(p.export_rate_Hz, want.export_rate_Hz);
   EXPECT_EQ(p.search.design_dt_s, want.search.design_dt_s);
@@ -111,10 +120,13 @@ TEST(ScaledDesignProblem, TheBodyIsSharedOverTheLegsInStanceAndScalesTheForces) 
   EXPECT_DOUBLE_EQ(p.body->legs_in_stance, 3.0);
   EXPECT_NEAR(p.body->share_N(), 2.0 * kGravity_m_per_s2, 1e-12);
   EXPECT_NEAR(p.body->max_sag_m, 0.02 * LegLength(leg), 1e-15);
-  // W = (0.8 + 2) kg g against the paper's 0.8 kg g.
-  EXPECT_NEAR(p.limits.peak_contact_force_N, 150.0 * 2.8 / 0.8, 1e-9);
+  // W = (0.8 + 2) kg g against the paper leg's (0.8 + 2.36 / 3) kg g.
+  EXPECT_NEAR(p.limits.peak_contact_force_N, 150.0 * 2.8 / paper_reference::kStandingMass_kg, 1e-9);
   const sim::Scenario& load = ScenarioOfKind(p, sim::EnvironmentKind::kStanceForce);
   EXPECT_NEAR(load.environment.stance_force_N.z(), p.body->share_N(), 1e-12);
+  // On the ground the hip's slider carries the share's mass.
+  EXPECT_NEAR(ScenarioOfKind(p, sim::EnvironmentKind::kGround).environment.body_mass_kg, 2.0,
+              1e-12);
   // The ground follows the leg's own weight, not the body's: the foot's
   // contact frequency is the leg's.
   const DesignProblem bare = ScaledDesignProblem(leg, {}).problem;

@@ -41,15 +41,26 @@ namespace vic::design {
 /// The reference the rules scale from: the paper leg's default problem.
 namespace paper_reference {
 inline constexpr double kLegLength_m = 0.35 + 0.382;  ///< L_ref: thigh + calf
-inline constexpr double kLegMass_kg = 0.8;            ///< standing load W_ref / g
-inline constexpr double kTorque_Nm = 15.0;            ///< every joint's limit
+inline constexpr double kLegMass_kg = 0.8;            ///< the leg's own mass
+/// A body of a quadruped whose legs weigh what a URDF's leg weighs, when the
+/// URDF gives the root no mass and none is stated: Go1's, 5.561 kg (its
+/// URDF's trunk with the bodies fixed to it) over its leg's 1.885 kg, on
+/// four legs. The paper leg's default problem carries 2.95 x 0.8 = 2.36 kg.
+inline constexpr double kBodyToLegMass = 2.95;
+inline constexpr int kRuleLegs = 4;
+inline constexpr double kBodyMass_kg = kBodyToLegMass * kLegMass_kg;
+/// The standing load W_ref / g: the leg and its share of the body over
+/// 4 x 0.75 = 3 legs in stance, kg.
+inline constexpr double kStandingMass_kg = kLegMass_kg + kBodyMass_kg / 3.0;
+inline constexpr double kTorque_Nm = 15.0;  ///< every joint's limit
 inline constexpr double kMaxStiffness_N_per_m = 20000.0;
 }  // namespace paper_reference
 
 /// What the robot adds to the leg (from its URDF, or stated).
 struct LegProblemFacts {
   /// The body the legs carry, kg (the URDF's root link with every body fixed
-  /// to it); 0 = none (a leg on a fixed rig).
+  /// to it, or paper_reference::kBodyToLegMass x the leg's mass when the
+  /// URDF gives the root none); 0 = none (a leg on a fixed rig, stated).
   double body_mass_kg = 0.0;
   /// Where body_mass_kg came from, for the derivation ("the URDF's trunk").
   std::string body_source = "none";
