@@ -19,6 +19,7 @@
 #include "synthetic_urdf.h"
 #include "test_support.h"
 #include "vic/designer/designer.h"
+#include "vic/designer/stance_stiffness.h"
 #include "vic/io/design_problem_yaml.h"
 #include "vic/io/input_error.h"
 #include "vic/io/leg_provenance.h"
@@ -158,6 +159,23 @@ TEST(BuildLegDesignProblem, TakesTheBodyAndLegsFromTheUrdfAndReadsBackItsOwnText
   req.legs = 4;
   const LegDesignProblem none = BuildLegDesignProblem(req, dir / "out/problem.yaml");
   EXPECT_FALSE(none.problem.body);
+  // A root without mass (a leg on its own) gets a quadruped's body by rule:
+  // 2.95 x the leg's mass (Go1's body to leg) on 4 legs, 3 in stance.
+  s.body_kg = 0.0;
+  WriteText(dir / "leg_only.urdf", SyntheticUrdf(s));
+  LegDesignRequest bare;
+  bare.urdf_path = dir / "leg_only.urdf";
+  bare.foot_link = "foot";
+  const LegDesignProblem ruled = BuildLegDesignProblem(bare, dir / "out/problem.yaml");
+  ASSERT_TRUE(ruled.problem.body);
+  double m_leg = 0.0;
+  for (const LinkInertia& l : ruled.problem.leg.link) m_leg += l.mass_kg;
+  EXPECT_NEAR(ruled.problem.body->body_mass_kg, 2.95 * m_leg, 1e-12);
+  EXPECT_EQ(ruled.problem.body->legs_in_stance, 3.0);
+  bool said = false;
+  for (const std::string& d : ruled.derivations)
+    said = said || d.find("has no mass") != std::string::npos;
+  EXPECT_TRUE(said) << "the derivation names the rule";
 }
 
 TEST(BuildLegDesignProblem, NamesTheFileAndTheFootAtFault) {
@@ -227,6 +245,16 @@ double DesignSyntheticLeg(const SyntheticLeg& s) {
   EXPECT_TRUE(r.designed.accepted) << s.name;
   EXPECT_TRUE(r.designed.assessment.certified) << s.name;
   EXPECT_LE(r.ratio_to_constant, 1.0) << s.name;
+  // Every default problem carries a body: the designed stance stiffness
+  // holds its share within the stated sag.
+  EXPECT_TRUE(lp.problem.body.has_value()) << s.name;
+  if (lp.problem.body) {
+    const design::StanceStiffness k =
+        design::StanceStiffnessOf(lp.problem, r.designed.assessment.schedule,
+                                  r.designed.assessment.validation.max_body_sag_m);
+    EXPECT_TRUE(k.holds()) << s.name << ": static sag " << k.static_sag_m << " m, stated "
+                           << k.max_sag_m << " m";
+  }
   std::cout << s.name << ": designed / constant " << r.ratio_to_constant << ", / switched "
             << r.ratio_to_switched << ", " << seconds << " s\n";
   return seconds;
