@@ -316,8 +316,8 @@ gen_mujoco_design() {
 }
 
 gen_mujoco_validation() {
-  # The default problem designed with validation.engines: [vic, mujoco]
-  # (seed 1), at the engine's contact impedance and at MuJoCo's usual
+  # The default problem without its body designed with validation.engines:
+  # [vic, mujoco] (seed 1), at the engine's contact impedance and at MuJoCo's usual
   # d = 0.9: comparison.json's "engines" rows, then each engine's designed /
   # constant objective. The search is the same in both runs; only MuJoCo's
   # validation differs.
@@ -327,7 +327,9 @@ gen_mujoco_validation() {
   for d in default 0.9; do
     name=mujoco_validation_$d extra=""
     [ "$d" = default ] || extra=", mujoco_contact_impedance: $d"
-    { cat "$root/data/default_design.yaml"; echo "validation: {engines: [vic, mujoco]$extra}"; } >"$work/run/$name.yaml"
+    # Without its body: MuJoCo's engine holds the hip (no slider), and the
+    # stance-force scenario then has its 0.3 N.
+    { grep -v '^body:' "$root/data/default_design.yaml"; echo "validation: {engines: [vic, mujoco]$extra}"; } >"$work/run/$name.yaml"
     run_any design "$name.yaml" --out "$name" --quiet --no-plots >/dev/null
     jq -r --arg d "$d" '.engines[] | select($d == "default" or .engine == "mujoco") |
         [.schedule, .engine, (if .scenario == "" then "all" else .scenario end),
