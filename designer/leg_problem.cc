@@ -341,10 +341,6 @@ double LegLength(const LegModel& leg) {
   return shape.segment_length_m[1] + shape.segment_length_m[2];
 }
 
-double LegMass(const LegModel& leg) {
-  return leg.link[0].mass_kg + leg.link[1].mass_kg + leg.link[2].mass_kg;
-}
-
 LegProblem ScaledDesignProblem(const LegModel& leg, const LegProblemFacts& facts) {
   return Builder(leg, facts).Build();
 }

@@ -59,11 +59,10 @@ ScenarioRun TrackingObjective::RunScenario(int index, const ImpedanceScheduleT<T
   const double sag_allowance = problem_.body ? problem_.body->max_sag_m : 0.0;
   // On the slider the ground carries the weight of the body's share and the
   // leg in stance; only the force beyond it is pressing (N, up).
-  const double carried_weight_N = sc.environment.slider()
-                                      ? (sc.environment.body_mass_kg + sc.plant.link[0].mass_kg +
-                                         sc.plant.link[1].mass_kg + sc.plant.link[2].mass_kg) *
-                                            kGravity_m_per_s2
-                                      : 0.0;
+  const double carried_weight_N =
+      sc.environment.slider()
+          ? (sc.environment.body_mass_kg + LegMass(sc.plant)) * kGravity_m_per_s2
+          : 0.0;
   ScenarioRun run;
   double sum_f2 = 0.0, sum_total = 0.0;
   int k = 0;

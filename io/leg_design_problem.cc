@@ -27,9 +27,7 @@ LegDesignProblem BuildLegDesignProblem(const LegDesignRequest& request,
     facts.body_mass_kg = *request.body_mass_kg;
     facts.body_source = "stated";
   } else if (by_rule) {
-    double m_leg = 0.0;
-    for (const LinkInertia& l : leg.link) m_leg += l.mass_kg;
-    facts.body_mass_kg = ref::kBodyToLegMass * m_leg;
+    facts.body_mass_kg = ref::kBodyToLegMass * LegMass(leg);
     facts.body_source = "the URDF's root link '" + out.urdf.body_link +
                         "' has no mass: " + FormatNumber(ref::kBodyToLegMass) +
                         " x the leg's mass, Go1's body to leg, on " +

@@ -281,4 +281,8 @@ bool SameChain(const LegModel& a, const LegModel& b) {
   return a.foot_m == b.foot_m && a.frame_name == b.frame_name;
 }
 
+double LegMass(const LegModel& leg) {
+  return leg.link[0].mass_kg + leg.link[1].mass_kg + leg.link[2].mass_kg;
+}
+
 }  // namespace vic

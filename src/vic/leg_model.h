@@ -195,4 +195,7 @@ LegModel ScaleMasses(const LegModel& leg, const std::array<double, 3>& scale);
 /// their mass models: a controller's model must share the plant's chain.
 bool SameChain(const LegModel& a, const LegModel& b);
 
+/// The leg's own mass: every link's (merged bodies included), kg.
+double LegMass(const LegModel& leg);
+
 }  // namespace vic

@@ -89,7 +89,4 @@ LegProblem ScaledDesignProblem(const LegModel& leg, const LegProblemFacts& facts
 /// L = |knee - hip pitch| + |foot - knee|, m.
 double LegLength(const LegModel& leg);
 
-/// The leg's own mass: every link's, kg.
-double LegMass(const LegModel& leg);
-
 }  // namespace vic::design

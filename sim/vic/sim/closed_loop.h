@@ -115,8 +115,7 @@ class ClosedLoop {
         continuous_(s.controller.continuous()),
         noise_(s.controller.angle_noise_rad > 0.0 || s.controller.rate_noise_rad_per_s > 0.0),
         slider_(s.environment.slider()),
-        slider_mass_kg_(s.environment.body_mass_kg + s.plant.link[0].mass_kg +
-                        s.plant.link[1].mass_kg + s.plant.link[2].mass_kg),
+        slider_mass_kg_(s.environment.body_mass_kg + LegMass(s.plant)),
         rng_(s.controller.noise_seed) {
     held_tau_.setZero();
     held_force_hat_.setZero();
