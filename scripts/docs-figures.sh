@@ -354,9 +354,10 @@ gen_mujoco_validation() {
 }
 
 # ---------------------------------------------------------------------------
-# Design studies: one `vic design` (two threads) of the default problem or
-# of a copy with one change each. A variant's sed must change the file, so a
-# changed default stops the script instead of silently rerunning the default.
+# Design studies: `vic design` (two threads, seeds 1-3) of the default
+# problem or of a copy with one change each. A variant's sed must change the
+# file, so a changed default stops the script instead of silently rerunning
+# the default.
 variant() { # NAME SED-EXPRESSION...: writes $work/run/NAME.yaml
   local name=$1 base=$root/data/default_design.yaml
   shift
@@ -369,30 +370,39 @@ variant() { # NAME SED-EXPRESSION...: writes $work/run/NAME.yaml
   fi
 }
 study_runs=0
-# design_row LABEL PROBLEM SEED: one table row | LABEL | seed | designed |
-# constant | switched | designed / constant | simulations | tightening rounds |
-design_row() {
-  local label=$1 problem=$2 seed=$3 dir
-  study_runs=$((study_runs + 1))
-  dir=study$study_runs
-  run_any design "$problem" --seed "$seed" --threads 2 --quiet --no-plots --out "$dir" >/dev/null 2>&1
-  local cmp=$work/run/$dir/comparison.json cert=$work/run/$dir/certificate.json
-  if [ ! -f "$cmp" ]; then
-    echo "| $label | $seed | none feasible | | | | | |"
-    return
-  fi
-  jq -r --slurpfile c "$cert" '
-      def fam($n): [.schedules[] | select(.name == $n) | .objective][0] // "null";
-      [fam("designed"), fam("constant"), fam("switched"), (.ratio_designed_to_constant // "null"),
-       $c[0].design.simulations, $c[0].design.designed.tightening_rounds] | map(tostring) | @tsv' "$cmp" |
-    awk -F'\t' -v label="$label" -v seed="$seed" '
-      function mm(v) { return v == "null" ? "not measured" : sprintf("%.4f mm", 1e3 * v) }
+# design_seeds_row LABEL PROBLEM: one row over seeds 1, 2 and 3, since a
+# budget-limited search's path is decided by round-off and one seed's
+# result can sit anywhere in their scatter: | LABEL | designed / constant
+# for each seed | its median | designed / switched, median | simulations,
+# mean | tightening rounds, most |.
+design_seeds_row() {
+  local label=$1 problem=$2 seed dir tsv=""
+  for seed in 1 2 3; do
+    study_runs=$((study_runs + 1))
+    dir=study$study_runs
+    run_any design "$problem" --seed "$seed" --threads 2 --quiet --no-plots --out "$dir" >/dev/null 2>&1
+    local cmp=$work/run/$dir/comparison.json cert=$work/run/$dir/certificate.json
+    if [ ! -f "$cmp" ]; then
+      echo "| $label | seed $seed: none feasible | | | | |"
+      return
+    fi
+    tsv+=$(jq -r --slurpfile c "$cert" '
+        [(.ratio_designed_to_constant // "null"), (.ratio_designed_to_switched // "null"),
+         $c[0].design.simulations, $c[0].design.designed.tightening_rounds] | map(tostring) | @tsv' "$cmp")$'\n'
+  done
+  printf '%s' "$tsv" | awk -F'\t' -v label="$label" '
       function r(v) { return v == "null" ? "not measured" : sprintf("%.4f", v) }
-      { printf "| %s | %s | %s | %s | %s | %s | %s | %s |\n", label, seed, mm($1), mm($2), mm($3), r($4), $5, $6 }'
+      function median3(a, b, c) { return (a - b) * (b - c) >= 0 ? b : ((b - a) * (a - c) >= 0 ? a : c) }
+      { dc[NR] = $1; ds[NR] = $2; sims += $3; if ($4 > rounds) rounds = $4 }
+      END {
+        med_dc = (dc[1] == "null" || dc[2] == "null" || dc[3] == "null") ? "null" : median3(dc[1], dc[2], dc[3])
+        med_ds = (ds[1] == "null" || ds[2] == "null" || ds[3] == "null") ? "null" : median3(ds[1], ds[2], ds[3])
+        printf "| %s | %s, %s, %s | %s | %s | %.0f | %d |\n", label, r(dc[1]), r(dc[2]), r(dc[3]),
+               r(med_dc), r(med_ds), sims / NR, rounds }'
 }
-study_header() {
-  echo '| problem | seed | designed | constant | switched | designed / constant | simulations | tightening rounds |'
-  echo '|---|---|---|---|---|---|---|---|'
+seeds_header() {
+  echo '| problem | designed / constant, seeds 1, 2, 3 | median | designed / switched, median | simulations, mean | tightening rounds, most |'
+  echo '|---|---|---|---|---|---|'
 }
 
 gen_design_search_choices() {
@@ -402,12 +412,12 @@ gen_design_search_choices() {
   variant slsqp 's/^  gradient_method: ccsaq /  gradient_method: slsqp /'
   variant mma 's/^  gradient_method: ccsaq /  gradient_method: mma /'
   variant step2ms 's/^  design_dt_s: 1.0e-3 /  design_dt_s: 2.0e-3 /'
-  study_header
-  for seed in 1 2 3; do design_row "the default (CCSAQ; screen 5, 25 a stage, 2 restarts)" default.yaml $seed; done
-  for seed in 1 2 3; do design_row "no screen, 30 a stage, 1 restart" unscreened.yaml $seed; done
-  design_row "SLSQP" slsqp.yaml 1
-  design_row "MMA" mma.yaml 1
-  design_row "a 2 ms search step" step2ms.yaml 1
+  seeds_header
+  design_seeds_row "the default (CCSAQ; screen 5, 25 a stage, 2 restarts)" default.yaml
+  design_seeds_row "no screen, 30 a stage, 1 restart" unscreened.yaml
+  design_seeds_row "SLSQP" slsqp.yaml
+  design_seeds_row "MMA" mma.yaml
+  design_seeds_row "a 2 ms search step" step2ms.yaml
 }
 
 gen_design_family_options() {
@@ -415,11 +425,11 @@ gen_design_family_options() {
   variant h2 's/^  harmonics: 4$/  harmonics: 2/'
   variant h6 's/^  harmonics: 4$/  harmonics: 6/'
   variant full 's/^  structure: diagonal$/  structure: full/'
-  study_header
-  design_row "2 harmonics, diagonal (46 variables)" h2.yaml 1
-  design_row "4 harmonics, diagonal (82 variables, the default)" default.yaml 1
-  design_row "6 harmonics, diagonal (118 variables)" h6.yaml 1
-  design_row "4 harmonics, full (163 variables)" full.yaml 1
+  seeds_header
+  design_seeds_row "2 harmonics, diagonal (46 variables)" h2.yaml
+  design_seeds_row "4 harmonics, diagonal (82 variables, the default)" default.yaml
+  design_seeds_row "6 harmonics, diagonal (118 variables)" h6.yaml
+  design_seeds_row "4 harmonics, full (163 variables)" full.yaml
 }
 
 gen_design_ratio_limits() {
@@ -429,12 +439,14 @@ gen_design_ratio_limits() {
   variant stiffness 's/^  K_N_per_m: \[10, 20000\]/  K_N_per_m: [10, 80000]/'
   variant lowered 's/height_m: -0.467}/height_m: -0.487}/' 's/height_m: -0.462}/height_m: -0.482}/' \
     's/height_m: -0.477}/height_m: -0.485}/'
-  study_header
-  design_row "none" default.yaml 1
-  design_row "actuators of 30 N m instead of 15" torque.yaml 1
-  design_row "control at 1 kHz instead of 500 Hz" rate.yaml 1
-  design_row "stiffness box up to 80000 N/m instead of 20000" stiffness.yaml 1
-  design_row "terrain at or below the desired stance height" lowered.yaml 1
+  variant unpriced 's/^  contact_force_weight_m2_per_N2: 1.0e-8$/  contact_force_weight_m2_per_N2: 0/'
+  seeds_header
+  design_seeds_row "none" default.yaml
+  design_seeds_row "actuators of 30 N m instead of 15" torque.yaml
+  design_seeds_row "control at 1 kHz instead of 500 Hz" rate.yaml
+  design_seeds_row "stiffness box up to 80000 N/m instead of 20000" stiffness.yaml
+  design_seeds_row "terrain at or below the desired stance height" lowered.yaml
+  design_seeds_row "no contact-force term in the objective" unpriced.yaml
 }
 
 gen_design_pareto() {

@@ -198,10 +198,8 @@ struct SearchOptions {
   /// whole gradient_evaluations (before the best-point restarts). 0, or a
   /// value not below gradient_evaluations, gives every start the whole
   /// budget. The budget then goes to one path instead of being spread over
-  /// the starts: on the default problem, seeds 1-10, a screen of 5 with two
-  /// restarts and 25 evaluations a stage gave designed / constant 0.560 to
-  /// 0.572 with 12 % fewer simulations than no screen, one restart and 30
-  /// a stage (0.572 to 0.633; docs/design.md).
+  /// the starts, at fewer simulations than without a screen for a result
+  /// as good (docs/design.md, "What each choice gives", compares them over seeds).
   int screening_evaluations = 5;
   /// Seeded starts added around the first start of each family's search.
   int random_starts = 2;
